@@ -1,0 +1,32 @@
+# chores: make setup | run | test | bench | repl
+# Every target sets up what is missing first; nothing needs to be on PATH beforehand.
+SHELL := /bin/bash
+.DEFAULT_GOAL := run
+ROOT := $(CURDIR)
+VENV := $(ROOT)/.venv
+PY := $(VENV)/bin/python
+# Read after setup has run (recursive variables are expanded when a recipe runs).
+SWIPL = $(shell cat $(ROOT)/.deps/swipl.path)
+SWI_HOME = $(shell $(SWIPL) --dump-runtime-variables | sed -n 's/^PLBASE="\(.*\)";$$/\1/p')
+RUN_ENV = PATH="$(dir $(SWIPL)):$(VENV)/bin:$$PATH" SWI_HOME_DIR="$(SWI_HOME)" PYTHONPATH="$(ROOT)/python"
+
+.PHONY: setup run test bench repl clean
+setup:
+	@bash scripts/setup_swipl.sh >/dev/null
+	@bash scripts/setup_venv.sh
+
+run: setup
+	@$(RUN_ENV) $(PY) -m executor run entity_placed_at_location \
+	    --entity 'some(entity,[type(cup)])' --location 'some(location,[on(table)])' --seed 3
+
+test: setup
+	@$(RUN_ENV) $(PY) scripts/run_tests.py
+
+bench: setup
+	@$(RUN_ENV) $(PY) scripts/run_benchmarks.py
+
+repl: setup
+	@$(RUN_ENV) $(SWIPL) prolog/kb.pl
+
+clean:
+	rm -rf $(VENV) .deps .pytest_cache
