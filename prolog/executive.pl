@@ -1,0 +1,302 @@
+:- module(executive,
+          [ executive_plan/2,           % +GoalText, -PlanDict
+            executive_holds/1,          % +GoalText
+            executive_achieved/1,       % +GoalText
+            executive_postcondition/2,  % +GoalText, -Result
+            executive_recovery/4,       % +GoalText, +Failure, +Attempt, -DecisionDict
+            executive_tell/1,           % +FactText
+            executive_believed/1,       % +QueryText
+            executive_perceive/2,       % +DesignatorText, -Object
+            executive_goal/3,           % +Name, +Options, -GoalText
+            executive_reset/0,
+            executive_query/3,          % +QueryText, +Limit, -Solutions
+            term_text/2,                % +Term, -Text
+            plan_dict/2                 % +PlanTerm, -Dict
+          ]).
+:- use_module(library(error), [must_be/2, domain_error/2, existence_error/2, type_error/2]).
+:- use_module(library(apply), [maplist/3]).
+:- use_module(library(lists), [member/2]).
+:- use_module(plans).
+:- use_module(recovery).
+:- use_module(heuristics).
+:- use_module(designators).
+:- use_module(beliefs).
+
+/** <module> The executive's view of the knowledge base
+
+The Python executive (python/executor) calls these through janus. Goals and
+designators cross as text, because compound terms cannot cross janus; plans come back
+as dicts of janus-friendly values:
+
+    ?- executive_plan("arms_idle", P).
+    P = _{op:with_failure_handling, goal:"arms_idle", body:_{op:seq, ...}}.
+
+Node dicts: seq, par, pursue, try_in_order (children); with_failure_handling (body,
+goal); monitor (condition, failure, body); achieve (goal); perform (goal, params);
+perceive (designator); wait_for (condition, timeout, failure); whenever (condition,
+body); tell (fact); fail (failure). A condition is a dict _{f: Name, args: Args}
+or an atom, with believed/1 holding its query as text.
+*/
+
+goal_term(Text, Goal) :-
+    must_be(string, Text),
+    term_string(Goal, Text).
+
+goal_text(Goal, Text) :-
+    format(string(Text), "~q", [Goal]).
+
+%!  executive_plan(+GoalText, -Plan:dict) is det.
+%
+%   The plan of the goal as a dict. A plan failure thrown by a heuristic comes back as
+%   a `fail` node with its kind and context.
+%
+%   @error existence_error(plan, Goal) if no plan achieves the goal.
+
+executive_plan(Text, Dict) :-
+    goal_term(Text, Goal),
+    catch(( goal_plan(Goal, Plan) -> Found = true ; Found = false ),
+          plan_failure(Kind, Context),
+          ( Found = failed(Kind, Context) )),
+    (   Found == true
+    ->  plan_dict(Plan, Dict)
+    ;   Found = failed(Kind, Context)
+    ->  failure_dict(Kind, Goal, Context, Dict)
+    ;   failure_dict(location_unreachable, Goal, _{reason: "no plan applies"}, Dict)
+    ).
+
+failure_dict(Kind, Goal, Context, _{op: fail, failure: _{kind: Kind, goal: G, parameters: C}}) :-
+    goal_text(Goal, G),
+    context_dict(Context, C).
+
+context_dict(Context, Context) :- is_dict(Context), !, true.
+context_dict(Context, _{context: Text}) :- goal_text(Context, Text).
+
+%!  executive_holds(+GoalText) is semidet.
+%
+%   The goal already holds in the robot's beliefs.
+
+executive_holds(Text) :-
+    goal_term(Text, Goal),
+    goal_holds(Goal).
+
+%!  executive_achieved(+GoalText) is det.
+%
+%   Records that the goal's plan succeeded.
+
+executive_achieved(Text) :-
+    goal_term(Text, Goal),
+    goal_text(Goal, G),
+    goal_outcome_report(_{goal: G, status: succeeded}).
+
+%!  executive_postcondition(+GoalText, -Result) is det.
+%
+%   After a goal's plan succeeded: Result is `ok` when the goal now holds (or has no
+%   holds rule), else the failure kind that its not holding means.
+
+executive_postcondition(Text, Result) :-
+    goal_term(Text, Goal),
+    (   \+ clause(plans:holds(Goal), _)
+    ->  Result = ok
+    ;   goal_holds(Goal)
+    ->  Result = ok
+    ;   postcondition_failure(Goal, Result)
+    ).
+
+postcondition_failure(entity_gripped(_, _), grip_failure) :- !.
+postcondition_failure(entity_picked_up(_, _), entity_lost) :- !.
+postcondition_failure(robot_at_pose(_), navigation_blocked) :- !.
+postcondition_failure(entity_perceived(_), object_not_found) :- !.
+postcondition_failure(entity_opened(_), container_stuck) :- !.
+postcondition_failure(entity_closed(_), container_stuck) :- !.
+postcondition_failure(articulation_at_pos(_, _), container_stuck) :- !.
+postcondition_failure(_, location_unreachable).
+
+%!  executive_recovery(+GoalText, +Failure:dict, +Attempt, -Decision:dict) is det.
+%
+%   Reports the failure and returns _{action: A, recovery: PlanDict|null}.
+
+executive_recovery(Text, Failure, Attempt, _{action: Action, recovery: Recovery}) :-
+    goal_term(Text, Goal),
+    recovery_decision(Goal, Failure, Attempt, Decision),
+    (   Decision = retry(Plan) -> Action = retry
+    ;   Decision = propagate(Plan) -> Action = propagate
+    ;   Decision == return -> Action = return, Plan = seq([])
+    ),
+    (   Plan == seq([]) -> Recovery = null ; plan_dict(Plan, Recovery) ).
+
+%!  executive_tell(+FactText) is det.
+%
+%   Runs a belief update of a plan's tell/1 step.
+%
+%   @error domain_error(tellable, Fact) for anything that is not a belief update.
+
+executive_tell(Text) :-
+    goal_term(Text, Fact),
+    (   tellable(Fact) -> true ; domain_error(tellable, Fact) ),
+    tell_fact(Fact).
+
+tellable(belief_holding(_, _)).
+tellable(belief_released(_)).
+tellable(belief_placed(_, _)).
+tellable(object_moved(_)).
+
+tell_fact(belief_holding(Hand, Entity)) :-
+    heuristics:entity_object(Entity, Object),
+    belief_holding(Hand, Object).
+tell_fact(belief_released(Hand)) :-
+    belief_released(Hand).
+tell_fact(belief_placed(Entity, _Point)) :-
+    heuristics:entity_object(Entity, Object),
+    object_moved(Object).
+tell_fact(object_moved(Entity)) :-
+    (   designator_reference(Entity, Object)
+    ->  object_moved(Object)
+    ;   true
+    ),
+    designator_invalidate(Entity).
+
+%!  executive_believed(+QueryText) is semidet.
+%
+%   A believed/1 condition of a plan holds now.
+
+executive_believed(Text) :-
+    goal_term(Text, Query),
+    (   believable(Query) -> true ; domain_error(believable, Query) ),
+    catch(heuristics:Query, plan_failure(_, _), fail).
+
+believable(location_free(_, _)).
+believable(object_state(_, _, _)).
+
+%!  executive_perceive(+DesignatorText, -Object) is semidet.
+%
+%   Binds the designator to the best matching believed object, after the executive has
+%   fed the current percepts to the beliefs.
+
+executive_perceive(Text, Object) :-
+    goal_term(Text, Designator),
+    designator_next_free(Designator, Object),
+    designator_bind(Designator, Object).
+
+designator_next_free(Designator, Object) :-
+    designator_solution(Designator, Object),
+    \+ hand_holding(_, Object),
+    !.
+
+%!  executive_goal(+Name, +Options:dict, -GoalText) is det.
+%
+%   The goal named Name with the arguments given by input name in Options (values as
+%   text), in the order of the plan's inputs slot.
+%
+%   @error existence_error(goal, Name) if no plan has that name.
+
+executive_goal(Name0, Options, Text) :-
+    atom_string(Name, Name0),
+    (   plan_slot(Name, inputs, Inputs)
+    ->  true
+    ;   existence_error(goal, Name)
+    ),
+    maplist(input_value(Name, Options), Inputs, Args),
+    Goal =.. [Name|Args],
+    goal_text(Goal, Text).
+
+input_value(Name, Options, Key-_, Value) :-
+    (   get_dict(Key, Options, Text)
+    ->  term_string(Value, Text)
+    ;   existence_error(goal_input, Name/Key)
+    ).
+
+%!  executive_reset is det.
+%
+%   Forgets the beliefs and designators of an earlier run in this process.
+
+executive_reset :-
+    beliefs_reset,
+    retractall(heuristics:designator_memo(_, _)).
+
+%!  plan_dict(+Plan, -Dict) is det.
+%
+%   A plan term as a janus-friendly dict.
+%
+%   @error domain_error(control_structure, Node) for a term that is none.
+
+plan_dict(Node, _) :-
+    var(Node), !,
+    domain_error(control_structure, Node).
+plan_dict(seq(L), _{op: seq, children: Ds}) :- !, children(L, Ds).
+plan_dict(par(L), _{op: par, children: Ds}) :- !, children(L, Ds).
+plan_dict(pursue(L), _{op: pursue, children: Ds}) :- !, children(L, Ds).
+plan_dict(try_in_order(L), _{op: try_in_order, children: Ds}) :- !, children(L, Ds).
+plan_dict(with_failure_handling(B, G), _{op: with_failure_handling, body: D, goal: T}) :- !,
+    plan_dict(B, D), goal_text(G, T).
+plan_dict(monitor(C, K, B), _{op: monitor, condition: CD, failure: K, body: D}) :- !,
+    condition_dict(C, CD), plan_dict(B, D).
+plan_dict(achieve(G), _{op: achieve, goal: T}) :- !,
+    goal_text(G, T).
+plan_dict(perform(Name, Params), _{op: perform, goal: Name, params: Params}) :- !,
+    must_be(atom, Name),
+    (   is_dict(Params) -> true ; type_error(dict, Params) ).
+plan_dict(perceive(D), _{op: perceive, designator: T}) :- !,
+    goal_text(D, T).
+plan_dict(wait_for(C), _{op: wait_for, condition: CD, timeout: null, failure: null}) :- !,
+    condition_dict(C, CD).
+plan_dict(wait_for(C, Timeout, K), _{op: wait_for, condition: CD, timeout: Timeout, failure: K}) :- !,
+    condition_dict(C, CD).
+plan_dict(whenever(C, B), _{op: whenever, condition: CD, body: D}) :- !,
+    condition_dict(C, CD), plan_dict(B, D).
+plan_dict(tell(F), _{op: tell, fact: T}) :- !,
+    goal_text(F, T).
+plan_dict(Node, _) :-
+    domain_error(control_structure, Node).
+
+children(L, Ds) :-
+    must_be(list, L),
+    maplist(plan_dict, L, Ds).
+
+condition_dict(believed(Q), _{f: believed, args: [T]}) :- !,
+    goal_text(Q, T).
+condition_dict(C, C) :-
+    atomic(C), !.
+condition_dict(L, Ds) :-
+    is_list(L), !,
+    maplist(condition_dict, L, Ds).
+condition_dict(C, _{f: Name, args: Ds}) :-
+    compound(C), !,
+    C =.. [Name|Args],
+    maplist(condition_dict, Args, Ds).
+condition_dict(C, _) :-
+    domain_error(condition, C).
+
+%!  executive_query(+QueryText, +Limit, -Solutions:list(dict)) is det.
+%
+%   Up to Limit solutions of a query typed by a user, each a dict of its named
+%   variables with janus-friendly values (compound terms as text).
+%
+%   @error syntax_error(_) if QueryText does not parse.
+
+executive_query(Text, Limit, Solutions) :-
+    must_be(string, Text),
+    must_be(positive_integer, Limit),
+    term_string(Query, Text, [variable_names(Bindings)]),
+    findall(Dict,
+            limit(Limit, ( call(user:Query), bindings_dict(Bindings, Dict) )),
+            Solutions).
+
+bindings_dict(Bindings, Dict) :-
+    findall(Name-Value,
+            ( member(Name=Value0, Bindings),
+              \+ sub_atom(Name, 0, _, _, '_'),
+              json_value(Value0, Value) ),
+            Pairs),
+    dict_pairs(Dict, _, Pairs).
+
+json_value(V, V) :- atomic(V), !.
+json_value(L, Vs) :- is_list(L), !, maplist(json_value, L, Vs).
+json_value(D, D) :- is_dict(D), !.
+json_value(T, S) :- term_text(T, S).
+
+%!  term_text(+Term, -Text) is det.
+%
+%   Term written as quoted text, so that it reads back.
+
+term_text(Term, Text) :-
+    goal_text(Term, Text).

@@ -1,0 +1,428 @@
+:- module(heuristics,
+          [ robot_parameter/2           % ?Name, ?Value
+          ]).
+:- use_module(library(lists), [member/2, nth0/3, last/2, min_member/2]).
+:- use_module(library(apply), [maplist/3, foldl/4, include/3]).
+:- use_module(library(pairs), [pairs_values/2]).
+:- use_module(designators).
+:- use_module(beliefs).
+:- use_module(semantic_map).
+:- use_module(ontology).
+:- use_module(geometry).
+
+/** <module> Heuristics: the parameters that plans abstract from
+
+The heuristic slot of a plan names goals of this module; they bind the plan's free
+parameters (hand, standing pose, grip pose, trajectory, closing velocity, ...) from
+the robot's beliefs, the semantic map and the designators, when the plan is expanded.
+A heuristic that cannot supply a value throws the plan failure that says why, for
+instance plan_failure(hand_unavailable, Context).
+
+    ?- heuristics:view_pose(cupboard, Pose, Tilt).
+*/
+
+%!  robot_parameter(?Name, ?Value) is nondet.
+%
+%   Dimensions of the robot that the heuristics plan with (python/sim/b21_model.py).
+
+robot_parameter(base_radius, 0.26).
+robot_parameter(shoulder_lateral, 0.22).
+robot_parameter(stand_off, 0.42).            % base centre to a furniture front, m
+robot_parameter(view_distance, 1.1).         % base centre to a place being looked at, m
+robot_parameter(finger_velocity, 0.05).      % m/s
+robot_parameter(lift_height, 0.12).
+robot_parameter(approach_height, 0.10).
+robot_parameter(pose_tolerance, 0.05).
+robot_parameter(yaw_tolerance, 0.1).
+
+throw_failure(Kind, Context) :-
+    throw(plan_failure(Kind, Context)).
+
+% ---------------------------------------------------------------------------------------
+% The robot's own state
+
+robot_near_pose([X, Y, Yaw]) :-
+    robot_pose([RX, RY, RYaw]),
+    robot_parameter(pose_tolerance, Tol),
+    robot_parameter(yaw_tolerance, YTol),
+    hypot(X - RX, Y - RY, D),
+    D =< Tol,
+    (   var(Yaw) -> true
+    ;   Yaw == null -> true
+    ;   abs(atan2(sin(Yaw - RYaw), cos(Yaw - RYaw))) =< YTol
+    ).
+
+arm_idle(Hand) :-
+    robot_arm_idle(Hand).
+
+hypot(DX, DY, D) :-
+    D is sqrt(DX*DX + DY*DY).
+
+opening_velocity(_Hand, V) :-
+    robot_parameter(finger_velocity, V).
+
+closing_velocity(_Entity, V) :-
+    robot_parameter(finger_velocity, V).
+
+gripping_end_velocity(_Entity, 0.0).
+
+one_hand(Hand) :-
+    Hand \== both.
+
+% ---------------------------------------------------------------------------------------
+% Designators and entities
+
+%!  designator_id(+DesignatorOrId, -Id) is det.
+%
+%   The designator id of a description, made once per description in a run, so that
+%   retries of a plan keep using (and excluding) the same designator.
+
+:- dynamic designator_memo/2.
+
+designator_id(Id, Id) :-
+    atom(Id), !.
+designator_id(Description, Id) :-
+    (   designator_memo(Key, Id0), Key =@= Description
+    ->  Id = Id0
+    ;   designator_create(Description, Id),
+        assertz(designator_memo(Description, Id))
+    ).
+
+designator_has_reference(Entity) :-
+    designator_reference(Entity, _).
+
+entity_object(Entity, Object) :-
+    (   designator_reference(Entity, Object)
+    ->  true
+    ;   throw_failure(object_not_found, _{designator: Entity})
+    ).
+
+entity_in_hand(Entity, Hand) :-
+    designator_reference(Entity, Object),
+    hand_holding(Hand, Object).
+
+entity_container(Entity, Container) :-
+    entity_object(Entity, Object),
+    (   object_container(Object, C), container_part(C, _)
+    ->  Container = C
+    ;   Container = none
+    ).
+
+container_open_or_none(none) :- !.
+container_open_or_none(Container) :-
+    container_part(Container, Part),
+    articulation_believed_at(Part, open).
+
+container_closed_or_none(none) :- !.
+container_closed_or_none(Container) :-
+    container_part(Container, Part),
+    articulation_believed_at(Part, closed).
+
+%   container_part(?Container, ?Part): the articulated part that opens Container.
+container_part(Container, Part) :-
+    part_of(Part, Container),
+    articulation(Part, _, _), !.
+container_part(Part, Part) :-
+    articulation(Part, _, _).
+
+articulation_believed_at(Part, open) :-
+    articulation_state(Part, State),
+    State == open.
+articulation_believed_at(Part, closed) :-
+    articulation_state(Part, State),
+    State == closed.
+
+% ---------------------------------------------------------------------------------------
+% Hands
+
+%!  gripping_hand(+Entity, ?Hand) is semidet.
+%
+%   A free hand that can grip the entity, or `both` for entities that need two.
+%   A hand chosen by a higher-level plan is kept when it is free.
+
+gripping_hand(Entity, Hand) :-
+    entity_object(Entity, Object),
+    (   nonvar(Hand), Hand \== any
+    ->  (   hand_can_grip(Hand, Object) -> true
+        ;   throw_failure(hand_unavailable, _{entity: Object, hand: Hand})
+        )
+    ;   designator_solution(some(hand, [hand_free, gripable_with(Object)]), H)
+    ->  Hand = H
+    ;   throw_failure(hand_unavailable, _{entity: Object})
+    ).
+
+hand_can_grip(Hand, Object) :-
+    designator_solution(some(hand, [hand_free, gripable_with(Object)]), Hand), !.
+
+%!  carry_hand(+Entity, +Location, -Hand) is det.
+%
+%   The carrying plan's choice of hand, from both ends: among the hands that can grip
+%   the entity, the one whose standing poses for picking and for placing lie closest
+%   together, so that the robot drives least between them.
+
+carry_hand(Entity, Location, Hand) :-
+    entity_object(Entity, Object),
+    findall(H, designator_solution(some(hand, [hand_free, gripable_with(Object)]), H), Hands0),
+    sort(Hands0, Hands),
+    (   Hands == []
+    ->  throw_failure(hand_unavailable, _{entity: Object})
+    ;   Hands = [both]
+    ->  Hand = both
+    ;   findall(Cost-H,
+                ( member(H, Hands),
+                  hand_travel_cost(Entity, Location, H, Cost) ),
+                Costed),
+        (   Costed == []
+        ->  Hands = [Hand|_]
+        ;   keysort(Costed, [_-Hand|_])
+        )
+    ).
+
+hand_travel_cost(Entity, Location, Hand, Cost) :-
+    catch(( grip_standing_pose(Entity, Hand, [X1, Y1, _]),
+            location_point(Location, Entity, Point),
+            put_down_standing_pose(Point, Hand, [X2, Y2, _]) ), plan_failure(_, _), fail),
+    hypot(X1 - X2, Y1 - Y2, Cost).
+
+% ---------------------------------------------------------------------------------------
+% Standing poses
+
+%!  grip_standing_pose(+Entity, +Hand, -Pose) is det.
+%
+%   Where to stand to grip the entity with Hand: in front of the furniture that holds
+%   it, facing it, with the hand's shoulder in line with the entity.
+
+grip_standing_pose(Entity, Hand, Pose) :-
+    entity_object(Entity, Object),
+    object_pose(Object, [X, Y, _Z|_]),
+    standing_pose_for_point([X, Y], Hand, Pose).
+
+put_down_standing_pose([X, Y, _Z], Hand, Pose) :-
+    standing_pose_for_point([X, Y], Hand, Pose).
+
+%   standing_pose_for_point(+Point, +Hand, -Pose): the furniture whose top or inside
+%   holds Point is worked at from its front (or, for a table, from its nearest edge).
+standing_pose_for_point([X, Y], Hand, [SX, SY, SYaw]) :-
+    (   furniture_at_point([X, Y], Furniture)
+    ->  working_side(Furniture, [X, Y], Normal, FaceDistance)
+    ;   throw_failure(location_unreachable, _{point: [X, Y]})
+    ),
+    robot_parameter(stand_off, Off),
+    Normal = [NX, NY],
+    D is FaceDistance + Off,
+    BX is X + NX*D,
+    BY is Y + NY*D,
+    SYaw is atan2(-NY, -NX),
+    shoulder_shift(Hand, SYaw, DX, DY),
+    SX is BX - DX,
+    SY is BY - DY.
+
+shoulder_shift(both, _, 0.0, 0.0) :- !.
+shoulder_shift(Hand, Yaw, DX, DY) :-
+    robot_parameter(shoulder_lateral, L0),
+    (   Hand == left -> L = L0 ; L is -L0 ),
+    DX is -sin(Yaw)*L,
+    DY is cos(Yaw)*L.
+
+%   furniture_at_point(+XY, -Furniture): the furniture whose footprint contains XY.
+furniture_at_point([X, Y], Furniture) :-
+    furniture(Furniture, Type),
+    \+ memberchk(Type, [sink, hot_plate]),
+    \+ part_of(Furniture, _),
+    local_point(Furniture, [X, Y], [U, V]),
+    furniture_size(Furniture, [D, W|_]),
+    abs(U) =< D/2 + 0.02,
+    abs(V) =< W/2 + 0.02, !.
+
+%   working_side(+Furniture, +XY, -Normal, -Distance): the outward normal of the face
+%   the robot works from and the distance of XY from that face.
+working_side(Furniture, [X, Y], Normal, Distance) :-
+    furniture(Furniture, table), !,
+    local_point(Furniture, [X, Y], [U, V]),
+    furniture_size(Furniture, [D, W|_]),
+    furniture_pose(Furniture, [_, _, Yaw]),
+    Sides = [ (D/2 - U)-0.0, (D/2 + U)-pi, (W/2 - V)-(pi/2), (W/2 + V)-(-pi/2) ],
+    findall(Dist-A, (member(E-A0, Sides), Dist is E, A is A0), Options),
+    keysort(Options, [Distance-Angle|_]),
+    NA is Yaw + Angle,
+    Normal = [NXv, NYv], NXv is cos(NA), NYv is sin(NA).
+working_side(Furniture, [X, Y], [NX, NY], Distance) :-
+    local_point(Furniture, [X, Y], [U, _]),
+    furniture_size(Furniture, [D|_]),
+    furniture_pose(Furniture, [_, _, Yaw]),
+    Distance is max(0.0, D/2 - U),
+    NX is cos(Yaw), NY is sin(Yaw).
+
+local_point(Furniture, [X, Y], [U, V]) :-
+    furniture_pose(Furniture, [FX, FY, Yaw]),
+    DX is X - FX, DY is Y - FY,
+    U is cos(Yaw)*DX + sin(Yaw)*DY,
+    V is -sin(Yaw)*DX + cos(Yaw)*DY.
+
+world_point(Furniture, [U, V], [X, Y]) :-
+    furniture_pose(Furniture, [FX, FY, Yaw]),
+    X is FX + cos(Yaw)*U - sin(Yaw)*V,
+    Y is FY + sin(Yaw)*U + cos(Yaw)*V.
+
+% ---------------------------------------------------------------------------------------
+% Grip, lift, drop
+
+grip_trajectory(Entity, Hand, Approach, Grip, Grasp) :-
+    entity_object(Entity, Object),
+    (   designator_solution(some(trajectory, [collision_free, gripable_at(Object), reachable_with(Hand)]), T)
+    ->  Approach = T.approach,
+        Grip = T.grip,
+        Grasp = T.grasp
+    ;   throw_failure(location_unreachable, _{entity: Object, hand: Hand})
+    ).
+
+two_hand_grip(Entity, LeftApproach, RightApproach, LeftGrip, RightGrip) :-
+    entity_object(Entity, Object),
+    (   designator_solution(some(trajectory, [collision_free, gripable_at(Object), reachable_with(both)]), T)
+    ->  LeftApproach = T.left_approach, RightApproach = T.right_approach,
+        LeftGrip = T.left_grip, RightGrip = T.right_grip
+    ;   throw_failure(location_unreachable, _{entity: Object, hand: both})
+    ).
+
+lift_position(Entity, Hand, [X, Y, Z], Grasp) :-
+    entity_object(Entity, Object),
+    hand_position(Hand, [X, Y, Z0]),
+    robot_parameter(lift_height, H),
+    Z is Z0 + H,
+    held_grasp(Object, Hand, Grasp).
+
+two_hand_lift(_Entity, [LX, LY, LZ], [RX, RY, RZ]) :-
+    hand_position(left, [LX, LY, LZ0]),
+    hand_position(right, [RX, RY, RZ0]),
+    robot_parameter(lift_height, H),
+    LZ is LZ0 + H, RZ is RZ0 + H.
+
+held_grasp(Object, Hand, Grasp) :-
+    (   object_grasp(Object, Hand, Grasp0) -> Grasp = Grasp0 ; Grasp = top ).
+
+drop_trajectory(Entity, Hand, [X, Y, Z], [X, Y, ZA], [X, Y, ZP], Grasp) :-
+    entity_object(Entity, Object),
+    held_grasp(Object, Hand, Grasp),
+    grip_height(Object, Grasp, GH),
+    robot_parameter(approach_height, AH),
+    ZP is Z + GH + 0.005,
+    ZA is ZP + AH.
+
+two_hand_drop(Entity, [X, Y, Z], LA, RA, L, R) :-
+    entity_object(Entity, Object),
+    hand_position(left, [LX0, LY0, LZ0]),
+    hand_position(right, [RX0, RY0, RZ0]),
+    object_pose(Object, [OX, OY, OZ|_]),
+    grip_height(Object, side, GH),
+    robot_parameter(approach_height, AH),
+    DZ is Z + GH - (OZ + GH),
+    LX is LX0 - OX + X, LY is LY0 - OY + Y, LZ is LZ0 + DZ,
+    RX is RX0 - OX + X, RY is RY0 - OY + Y, RZ is RZ0 + DZ,
+    LZA is LZ + AH, RZA is RZ + AH,
+    L = [LX, LY, LZ], R = [RX, RY, RZ], LA = [LX, LY, LZA], RA = [RX, RY, RZA].
+
+retreat_position(Hand, [X, Y, Z], Grasp) :-
+    hand_position(Hand, [X, Y, Z0]),
+    robot_parameter(approach_height, AH),
+    Z is Z0 + AH,
+    Grasp = top.
+
+% ---------------------------------------------------------------------------------------
+% Locations
+
+location_point(Location, Entity, Point) :-
+    entity_object(Entity, Object),
+    (   designator_solution_for(Location, Object, P)
+    ->  Point = P
+    ;   throw_failure(location_occupied, _{location: Location, entity: Object})
+    ).
+
+designator_solution_for(Location, Object, Point) :-
+    designator_extend(Location, [for(Object)], Extended),
+    designator_solution(Extended, Point), !.
+
+location_free(Point, Entity) :-
+    entity_object(Entity, Object),
+    spot_free(Point, Object).
+
+% ---------------------------------------------------------------------------------------
+% Doors and drawers
+
+articulation_hand(_Part, right).
+
+handle_grip(Part, _Hand, Approach, Handle, side) :-
+    handle_position(Part, Handle),
+    handle_normal(Part, [NX, NY]),
+    robot_parameter(approach_height, A),
+    Handle = [HX, HY, HZ],
+    AX is HX + NX*A, AY is HY + NY*A,
+    Approach = [AX, AY, HZ].
+
+articulation_path(Part, Target, Via, End) :-
+    articulation_waypoints(Part, Target, Points),
+    (   Points == []
+    ->  throw_failure(location_unreachable, _{part: Part})
+    ;   last(Points, End),
+        append_all_but_last(Points, Via)
+    ).
+
+append_all_but_last(Points, Via) :-
+    append(Via, [_], Points), !.
+
+door_working_pose(Part, Pose) :-
+    articulation_working_pose(Part, Pose).
+
+% ---------------------------------------------------------------------------------------
+% Searching
+
+%!  search_steps(+Entity, -Steps) is det.
+%
+%   The perceive strategy of the paper: look from where the robot is, then at the
+%   places where things of the designator's type are usually kept, then elsewhere.
+
+search_steps(Entity, [perceive(Entity)|Steps]) :-
+    designator_description(Entity, some(entity, Props)),
+    (   memberchk(type(Type), Props) -> true ; Type = thing ),
+    findall(P, storage_place(Type, P), Kept),
+    findall(P, (search_place(P), \+ memberchk(P, Kept)), Others),
+    append(Kept, Others, Places),
+    findall(seq([achieve(place_inspected(P)), perceive(Entity)]), member(P, Places), Steps).
+
+search_place(Place) :-
+    member(Place, [table, worktop, cupboard, drawer, dishwasher]),
+    furniture(Place, _).
+
+view_pose(Place, [X, Y, Yaw], Tilt) :-
+    furniture_pose(Place, _),
+    furniture_size(Place, [D, _W, H|_]),
+    inspection_point(Place, [U, V]),
+    robot_parameter(view_distance, Dist),
+    (   furniture(Place, table)
+    ->  world_point(Place, [0.0, -0.0], [CX, CY]),
+        robot_pose([RX, RY, _]),
+        A is atan2(RY - CY, RX - CX),
+        X is CX + cos(A)*Dist, Y is CY + sin(A)*Dist,
+        Yaw is A + pi
+    ;   U1 is D/2 + Dist - 0.3,
+        world_point(Place, [U1, V], [X, Y]),
+        furniture_pose(Place, [_, _, FYaw]),
+        Yaw is FYaw + pi,
+        _ = U
+    ),
+    Tilt is atan2(1.45 - H*0.7, Dist).
+
+inspection_point(_Place, [0.0, 0.0]).
+
+% ---------------------------------------------------------------------------------------
+% Table setting
+
+cover_items([plate, cup, fork, knife]).
+
+cover_steps(Persons, Steps) :-
+    cover_items(Items),
+    findall(achieve(cover_placed(P, T)), (member(P, Persons), member(T, Items)), Steps).
+
+cover_designators(Person, Type, Entity, Location) :-
+    Entity = some(entity, [type(Type), status(clean), matches(preferred_entities(Person))]),
+    Location = some(location, [on(table), at(preferred_seating_location(Person, table)),
+                               matches(entity_cover_location(Type))]).

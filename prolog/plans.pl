@@ -1,0 +1,303 @@
+:- module(plans,
+          [ goal_plan/2,              % +Goal, -Plan
+            plan_slot/3,              % ?GoalName, ?Slot, ?Value
+            subgoal_of/2,             % ?GoalName, ?SubgoalName
+            goal_holds/1,             % +Goal
+            goal_level/2,             % ?GoalName, ?Level
+            plan_check/0,             % all plan clauses are well formed
+            basic_goal/2              % ?Name, ?Params
+          ]).
+:- use_module(library(error), [must_be/2, existence_error/2, domain_error/2, type_error/2]).
+:- use_module(library(lists), [append/2, member/2]).
+:- use_module(library(apply), [maplist/2, maplist/3]).
+
+/** <module> The plan library: plans in the structure of the paper's Figure 3
+
+A plan is a clause of plan/2: the goal it achieves and its slots
+
+    plan(Goal, plan{ level: Level,             % basic_goal, basic_manipulation,
+                                               % higher_level or activity
+                     inputs: Inputs,           % the goal's arguments, named
+                     heuristics: Heuristics,   % goals that bind the parameters
+                     prepare: Prepare,         % auxiliary goals achieved first
+                     subgoals: Body,           % a control structure
+                     cleanup: Cleanup,         % auxiliary goals achieved last
+                     recover: Kinds,           % failure kinds recovery.pl handles
+                     description: Text }).
+
+Control structures in Body: seq/1, par/1, pursue/1, try_in_order/1,
+with_failure_handling/2, monitor/3 (Condition, FailureKind, Body), achieve/1,
+perform/2 (a basic goal of the robot interface and its parameter dict), perceive/1,
+wait_for/1, wait_for/3 (Condition, Timeout, FailureKind), whenever/2, tell/1 (a belief
+update). A new plan is a new clause of plan/2: the executive interprets it as data.
+
+    ?- subgoal_of(entity_picked_up, S).
+    S = enclosing_entity_opened ;
+    ...
+*/
+
+:- multifile plan/2, holds/1.
+:- discontiguous plan/2, holds/1.
+
+%!  plan(?Goal, ?Slots) is nondet.
+%
+%   The plans of the library (multifile: defined in prolog/plans/*.pl).
+
+%!  holds(+Goal) is semidet.
+%
+%   Goal is already achieved according to the robot's beliefs (multifile).
+
+:- use_module(plans/basic_goals).
+:- use_module(plans/basic_manipulation).
+:- use_module(plans/higher_level).
+:- use_module(plans/activities).
+
+%!  basic_goal(?Name, ?Params) is nondet.
+%
+%   The basic goals of the robot interface (python/sim) and the parameters they take.
+
+basic_goal(base_turn,     [angle, max_vel]).
+basic_goal(base_navigate, [x, y, yaw, waypoints, max_vel, end_vel]).
+basic_goal(arm_joints,    [arm, angles, max_vel]).
+basic_goal(arm_pose,      [arm, position, grasp, yaw, via, planned]).
+basic_goal(arms_pose,     [left, right]).
+basic_goal(gripper,       [hand, position, velocity, end_velocity]).
+basic_goal(gripper_dry,   [hand]).
+basic_goal(wrist_turn,    [arm, angle]).
+basic_goal(camera,        [pan, tilt, zoom]).
+
+%!  goal_plan(+Goal, -Plan) is nondet.
+%
+%   Plan is the plan term of Goal, its heuristics run against the current beliefs:
+%   with_failure_handling(seq(Steps), Goal) where Steps are the prepare goals, the
+%   subgoals and the clean-up goals. Alternative plans on backtracking.
+%
+%   @error existence_error(plan, Goal) if no plan achieves Goal.
+
+goal_plan(Goal, Plan) :-
+    must_be(callable, Goal),
+    (   \+ \+ clause(plan(Goal, _), true)
+    ->  true
+    ;   existence_error(plan, Goal)
+    ),
+    plan(Goal, Slots),
+    slot(Slots, heuristics, Heuristics),
+    maplist(call_heuristic, Heuristics),
+    slot(Slots, prepare, Prepare),
+    slot(Slots, subgoals, Body),
+    slot(Slots, cleanup, Cleanup),
+    maplist(wrap_achieve, Prepare, PrepareSteps),
+    maplist(wrap_achieve, Cleanup, CleanupSteps),
+    append([PrepareSteps, [Body], CleanupSteps], Steps),
+    Plan = with_failure_handling(seq(Steps), Goal).
+
+call_heuristic(Heuristic) :-
+    call(heuristics:Heuristic).
+
+wrap_achieve(Goal, achieve(Goal)).
+
+slot(Slots, Key, Value) :-
+    (   get_dict(Key, Slots, Value0)
+    ->  Value = Value0
+    ;   default_slot(Key, Value)
+    ).
+
+default_slot(heuristics, []).
+default_slot(prepare, []).
+default_slot(cleanup, []).
+default_slot(recover, []).
+default_slot(inputs, []).
+default_slot(description, "").
+default_slot(subgoals, seq([])).
+
+%!  goal_holds(+Goal) is semidet.
+%
+%   Goal holds in the robot's beliefs, so achieving it can be skipped.
+
+goal_holds(Goal) :-
+    must_be(callable, Goal),
+    holds(Goal),
+    !.
+
+%!  plan_slot(?GoalName, ?Slot, ?Value) is nondet.
+%
+%   Value is the Slot of a plan for goals named GoalName. Slots are those of Figure 3
+%   plus level; `monitor` is derived from the monitor/3 structures in the subgoals,
+%   as a list of FailureKind-Condition pairs.
+
+plan_slot(Name, Slot, Value) :-
+    clause(plan(Goal, Slots), true),
+    functor(Goal, Name, _),
+    (   Slot == monitor
+    ->  plan_monitors(Slots, Value)
+    ;   var(Slot)
+    ->  (   member(Slot, [level, inputs, heuristics, prepare, subgoals, cleanup,
+                          recover, description]),
+            slot(Slots, Slot, Value)
+        ;   Slot = monitor,
+            plan_monitors(Slots, Value)
+        )
+    ;   slot(Slots, Slot, Value)
+    ).
+
+plan_monitors(Slots, Monitors) :-
+    slot(Slots, subgoals, Body),
+    findall(Kind-Condition, sub_structure(monitor(Condition, Kind, _), Body), Monitors).
+
+%!  goal_level(?GoalName, ?Level) is nondet.
+%
+%   Level of abstraction of the plans for GoalName.
+
+goal_level(Name, Level) :-
+    plan_slot(Name, level, Level).
+
+%!  subgoal_of(?GoalName, ?SubgoalName) is nondet.
+%
+%   A plan for GoalName achieves goals named SubgoalName (prepare, subgoals, clean-up)
+%   or performs the basic goal SubgoalName. The hierarchy of the paper's Figure 6.
+
+subgoal_of(Name, Sub) :-
+    clause(plan(Goal, Slots), true),
+    functor(Goal, Name, _),
+    slot(Slots, prepare, Prepare),
+    slot(Slots, subgoals, Body),
+    slot(Slots, cleanup, Cleanup),
+    findall(S, plan_subgoal_name([Prepare, Body, Cleanup], S), Subs0),
+    sort(Subs0, Subs),
+    member(Sub, Subs).
+
+plan_subgoal_name([Prepare, _, _], Name) :-
+    member(G, Prepare), nonvar(G), functor(G, Name, _).
+plan_subgoal_name([_, Body, _], Name) :-
+    sub_structure(achieve(G), Body), nonvar(G), functor(G, Name, _).
+plan_subgoal_name([_, Body, _], Name) :-
+    sub_structure(perform(Name, _), Body), atom(Name).
+plan_subgoal_name([_, Body, _], perceive) :-
+    sub_structure(perceive(_), Body).
+plan_subgoal_name([_, _, Cleanup], Name) :-
+    member(G, Cleanup), nonvar(G), functor(G, Name, _).
+
+%   sub_structure(?Pattern, +Body): Pattern occurs as a control structure in Body.
+sub_structure(_, Body) :-
+    var(Body), !, fail.
+sub_structure(Pattern, Body) :-
+    subsumes_term(Pattern, Body),
+    Pattern = Body.
+sub_structure(Pattern, Body) :-
+    compound(Body),
+    control_children(Body, Children),
+    member(Child, Children),
+    sub_structure(Pattern, Child).
+
+control_children(seq(L), L) :- is_list(L).
+control_children(par(L), L) :- is_list(L).
+control_children(pursue(L), L) :- is_list(L).
+control_children(try_in_order(L), L) :- is_list(L).
+control_children(with_failure_handling(B, _), [B]).
+control_children(monitor(_, _, B), [B]).
+control_children(whenever(_, B), [B]).
+
+%!  plan_check is det.
+%
+%   Checks every plan clause: its slots are known, its control structures well formed,
+%   every achieved goal has a plan and every performed goal is a basic goal.
+%
+%   @error plan_error(Clause, File:Line, Problem) for the first bad clause.
+
+plan_check :-
+    forall(clause(plan(Goal, Slots), true, Ref),
+           check_plan_clause(Goal, Slots, Ref)).
+
+check_plan_clause(Goal, Slots, Ref) :-
+    (   clause_property(Ref, file(File)) -> true ; File = unknown ),
+    (   clause_property(Ref, line_count(Line)) -> true ; Line = 0 ),
+    catch(check_slots(Slots), error(Formal, _),
+          throw(error(plan_error(Goal, File:Line, Formal), _))).
+
+check_slots(Slots) :-
+    (   is_dict(Slots, plan) -> true ; type_error(plan_dict, Slots) ),
+    forall(get_dict(Key, Slots, _),
+           (   memberchk(Key, [level, inputs, heuristics, prepare, subgoals, cleanup,
+                               recover, description])
+           ->  true
+           ;   domain_error(plan_slot, Key)
+           )),
+    slot(Slots, level, Level),
+    must_be(oneof([basic_goal, basic_manipulation, higher_level, activity]), Level),
+    slot(Slots, prepare, Prepare),
+    slot(Slots, cleanup, Cleanup),
+    must_be(list, Prepare),
+    must_be(list, Cleanup),
+    maplist(check_goal, Prepare),
+    maplist(check_goal, Cleanup),
+    slot(Slots, subgoals, Body),
+    check_node(Body),
+    slot(Slots, recover, Kinds),
+    must_be(list, Kinds),
+    maplist(check_failure_kind, Kinds).
+
+check_goal(Goal) :-
+    (   var(Goal)
+    ->  true
+    ;   \+ \+ clause(plan(Goal, _), true)
+    ->  true
+    ;   existence_error(plan, Goal)
+    ).
+
+check_failure_kind(Kind) :-
+    (   executive_failure_kind(Kind) -> true ; domain_error(failure_kind, Kind) ).
+
+%!  executive_failure_kind(?Kind) is nondet.
+%
+%   The eight kinds of failure that plans monitor and recover.
+
+executive_failure_kind(entity_lost).
+executive_failure_kind(grip_failure).
+executive_failure_kind(object_not_found).
+executive_failure_kind(location_unreachable).
+executive_failure_kind(navigation_blocked).
+executive_failure_kind(container_stuck).
+executive_failure_kind(location_occupied).
+executive_failure_kind(hand_unavailable).
+
+check_node(Node) :-
+    var(Node), !.
+check_node(Node) :-
+    node_shape(Node, Children),
+    !,
+    maplist(check_node, Children).
+check_node(Node) :-
+    domain_error(control_structure, Node).
+
+node_shape(seq(L), L) :- must_be(list, L).
+node_shape(par(L), L) :- must_be(list, L).
+node_shape(pursue(L), L) :- must_be(list, L).
+node_shape(try_in_order(L), L) :- must_be(list, L).
+node_shape(with_failure_handling(B, _), [B]).
+node_shape(monitor(_, Kind, B), [B]) :- check_failure_kind(Kind).
+node_shape(whenever(_, B), [B]).
+node_shape(achieve(G), []) :- check_goal(G).
+node_shape(perform(Name, _), []) :-
+    (   var(Name) -> true
+    ;   basic_goal(Name, _) -> true
+    ;   existence_error(basic_goal, Name)
+    ).
+node_shape(perceive(_), []).
+node_shape(wait_for(_), []).
+node_shape(wait_for(_, _, Kind), []) :- check_failure_kind(Kind).
+node_shape(tell(_), []).
+
+:- multifile prolog:error_message//1.
+
+prolog:error_message(plan_error(Goal, File:Line, Formal)) -->
+    [ '~w:~w: in the plan for ~q: '-[File, Line, Goal] ],
+    plan_problem(Formal).
+
+plan_problem(existence_error(plan, G)) --> !,
+    [ 'no plan achieves ~q'-[G] ].
+plan_problem(existence_error(basic_goal, G)) --> !,
+    [ '~q is not a basic goal of the robot interface'-[G] ].
+plan_problem(domain_error(control_structure, N)) --> !,
+    [ 'malformed control structure ~q'-[N] ].
+plan_problem(Formal) -->
+    [ '~q'-[Formal] ].

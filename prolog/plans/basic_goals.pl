@@ -1,0 +1,103 @@
+:- module(basic_goals, []).
+
+/** <module> Plans of the basic goal layer: one basic goal of the robot interface each
+
+These wrap the robot interface of python/sim (the paper's Player layer): the base, the
+arms, the grippers and the camera. Each names the goal by the state it reaches, so
+achieve/1 skips it when that state already holds.
+
+    ?- goal_plan(robot_at_pose([1.0, 2.0, 0.0]), P).
+*/
+
+:- multifile plans:plan/2, plans:holds/1.
+
+plans:plan(robot_at_pose([X, Y, Yaw]),
+    plan{ level: basic_goal,
+          inputs: [pose-[X, Y, Yaw]],
+          subgoals: perform(base_navigate, _{x: X, y: Y, yaw: Yaw}),
+          description: "Drive the base to a pose on a collision-free path."
+        }).
+
+plans:plan(robot_at_pose_with_end_vel([X, Y, Yaw], Velocity),
+    plan{ level: basic_goal,
+          inputs: [pose-[X, Y, Yaw], end_velocity-Velocity],
+          subgoals: perform(base_navigate, _{x: X, y: Y, yaw: Yaw, end_vel: Velocity}),
+          description: "Drive the base to a pose and arrive still moving, so that a reach can start before the base stops."
+        }).
+
+plans:plan(robot_turned(Angle),
+    plan{ level: basic_goal,
+          inputs: [angle-Angle],
+          subgoals: perform(base_turn, _{angle: Angle}),
+          description: "Turn the base on the spot to an angle."
+        }).
+
+plans:plan(hand_at_pose(Hand, Position, Grasp),
+    plan{ level: basic_goal,
+          inputs: [hand-Hand, position-Position, grasp-Grasp],
+          subgoals: perform(arm_pose, _{arm: Hand, position: Position, grasp: Grasp, planned: true}),
+          description: "Move one end effector to a position on a planned collision-free trajectory."
+        }).
+
+plans:plan(hand_at_pose_via(Hand, Position, Grasp, Via),
+    plan{ level: basic_goal,
+          inputs: [hand-Hand, position-Position, grasp-Grasp, via-Via],
+          subgoals: perform(arm_pose, _{arm: Hand, position: Position, grasp: Grasp, via: Via}),
+          description: "Move one end effector through trajectory points to a position."
+        }).
+
+plans:plan(hands_at_pose(Left, Right, Grasp),
+    plan{ level: basic_goal,
+          inputs: [left-Left, right-Right, grasp-Grasp],
+          subgoals: perform(arms_pose, _{left: _{position: Left, grasp: Grasp},
+                                         right: _{position: Right, grasp: Grasp}}),
+          description: "Move both end effectors together."
+        }).
+
+plans:plan(hand_gripping_with_end_vel(Hand, Velocity, EndVelocity),
+    plan{ level: basic_goal,
+          inputs: [hand-Hand, velocity-Velocity, end_velocity-EndVelocity],
+          subgoals: perform(gripper, _{hand: Hand, position: 0.0, velocity: Velocity,
+                                       end_velocity: EndVelocity}),
+          description: "Close the fingers until they stall on what is between them."
+        }).
+
+plans:plan(hand_not_gripping_with_end_vel(Hand, Velocity),
+    plan{ level: basic_goal,
+          inputs: [hand-Hand, velocity-Velocity],
+          subgoals: perform(gripper, _{hand: Hand, position: 0.09, velocity: Velocity}),
+          description: "Open the fingers."
+        }).
+
+plans:plan(arm_wrist_turned(Hand, Angle),
+    plan{ level: basic_goal,
+          inputs: [hand-Hand, angle-Angle],
+          subgoals: perform(wrist_turn, _{arm: Hand, angle: Angle}),
+          description: "Turn the wrist of one arm."
+        }).
+
+plans:plan(arm_at_idle_pose(Hand),
+    plan{ level: basic_goal,
+          inputs: [hand-Hand],
+          subgoals: perform(arm_joints, _{arm: Hand, angles: idle}),
+          description: "Move one arm to its idle pose, safe for driving."
+        }).
+
+plans:plan(camera_pointed(Pan, Tilt, Zoom),
+    plan{ level: basic_goal,
+          inputs: [pan-Pan, tilt-Tilt, zoom-Zoom],
+          subgoals: perform(camera, _{pan: Pan, tilt: Tilt, zoom: Zoom}),
+          description: "Point the camera."
+        }).
+
+plans:plan(gripper_dry(Hand),
+    plan{ level: basic_goal,
+          inputs: [hand-Hand],
+          subgoals: perform(gripper_dry, _{hand: Hand}),
+          description: "Wipe the fingers of one gripper dry."
+        }).
+
+plans:holds(robot_at_pose(Pose)) :-
+    heuristics:robot_near_pose(Pose).
+plans:holds(arm_at_idle_pose(Hand)) :-
+    heuristics:arm_idle(Hand).

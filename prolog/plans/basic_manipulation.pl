@@ -1,0 +1,175 @@
+:- module(basic_manipulation, []).
+
+/** <module> Plans of the basic manipulation layer
+
+Robust macro actions built from basic goals: open and close the gripper, turn the
+wrist, arm to its idle pose, drive to a position safe from a door's swing, grip, lift,
+drop and unhand an entity with one hand or both, move a door or a drawer to a position,
+dry the gripper. They depend on their preconditions (the entity is known, the robot
+stands where it can reach it) and supply the free parameters through heuristics; they
+have few means to recover failures and leave most to the plans above them.
+
+    ?- plan_slot(entity_gripped, heuristics, H).
+*/
+
+:- multifile plans:plan/2, plans:holds/1.
+
+plans:plan(gripper_opened(Hand),
+    plan{ level: basic_manipulation,
+          inputs: [hand-Hand],
+          heuristics: [opening_velocity(Hand, V)],
+          subgoals: achieve(hand_not_gripping_with_end_vel(Hand, V)),
+          description: "Open the gripper of a hand that holds nothing."
+        }).
+
+plans:plan(wrist_turned(Hand, Angle),
+    plan{ level: basic_manipulation,
+          inputs: [hand-Hand, angle-Angle],
+          subgoals: achieve(arm_wrist_turned(Hand, Angle)),
+          description: "Turn the wrist, with what the hand holds."
+        }).
+
+plans:plan(arms_idle,
+    plan{ level: basic_manipulation,
+          subgoals: seq([achieve(arm_at_idle_pose(left)), achieve(arm_at_idle_pose(right))]),
+          description: "Both arms in their idle pose, safe for driving."
+        }).
+
+plans:plan(robot_outside_door_range(Door),
+    plan{ level: basic_manipulation,
+          inputs: [door-Door],
+          heuristics: [door_working_pose(Door, Pose)],
+          subgoals: achieve(robot_at_pose(Pose)),
+          description: "Stand where the door can swing open without hitting the robot, with its handle in reach."
+        }).
+
+% entity_gripped, with one hand: the grip plan of the paper (Basic Manipulation).
+plans:plan(entity_gripped(Entity, Hand),
+    plan{ level: basic_manipulation,
+          inputs: [entity-Entity, hand-Hand],
+          heuristics: [ gripping_hand(Entity, Hand),
+                        one_hand(Hand),
+                        grip_trajectory(Entity, Hand, Approach, Grip, Grasp),
+                        closing_velocity(Entity, Velocity),
+                        gripping_end_velocity(Entity, EndVelocity) ],
+          subgoals: seq([ achieve(gripper_opened(Hand)),
+                          achieve(hand_at_pose(Hand, Approach, Grasp)),
+                          achieve(hand_at_pose_via(Hand, Grip, Grasp, [])),
+                          achieve(hand_gripping_with_end_vel(Hand, Velocity, EndVelocity)),
+                          tell(belief_holding(Hand, Entity)) ]),
+          recover: [grip_failure],
+          description: "Grip the entity with one hand: reach it on a collision-free trajectory and close the fingers on it."
+        }).
+
+% entity_gripped, with both hands, for entities too large or heavy for one.
+plans:plan(entity_gripped(Entity, both),
+    plan{ level: basic_manipulation,
+          inputs: [entity-Entity, hand-both],
+          heuristics: [ gripping_hand(Entity, both),
+                        two_hand_grip(Entity, LeftApproach, RightApproach, LeftGrip, RightGrip),
+                        closing_velocity(Entity, Velocity),
+                        gripping_end_velocity(Entity, EndVelocity) ],
+          subgoals: seq([ par([ achieve(gripper_opened(left)), achieve(gripper_opened(right)) ]),
+                          achieve(hands_at_pose(LeftApproach, RightApproach, side)),
+                          achieve(hands_at_pose(LeftGrip, RightGrip, side)),
+                          par([ achieve(hand_gripping_with_end_vel(left, Velocity, EndVelocity)),
+                                achieve(hand_gripping_with_end_vel(right, Velocity, EndVelocity)) ]),
+                          tell(belief_holding(both, Entity)) ]),
+          recover: [grip_failure],
+          description: "Grip the entity with both hands at its two handles."
+        }).
+
+plans:plan(entity_lifted(Entity, Hand),
+    plan{ level: basic_manipulation,
+          inputs: [entity-Entity, hand-Hand],
+          heuristics: [one_hand(Hand), lift_position(Entity, Hand, Lift, Grasp)],
+          subgoals: monitor(not(touching(Hand)), entity_lost,
+                            achieve(hand_at_pose_via(Hand, Lift, Grasp, []))),
+          recover: [entity_lost],
+          description: "Lift the gripped entity, watching the touch sensors for a slip."
+        }).
+
+plans:plan(entity_lifted(Entity, both),
+    plan{ level: basic_manipulation,
+          inputs: [entity-Entity, hand-both],
+          heuristics: [two_hand_lift(Entity, Left, Right)],
+          subgoals: monitor(or([not(touching(left)), not(touching(right))]), entity_lost,
+                            achieve(hands_at_pose(Left, Right, side))),
+          recover: [entity_lost],
+          description: "Lift the entity with both hands."
+        }).
+
+plans:plan(entity_dropped(Entity, Hand, Location),
+    plan{ level: basic_manipulation,
+          inputs: [entity-Entity, hand-Hand, location-Location],
+          heuristics: [one_hand(Hand), drop_trajectory(Entity, Hand, Location, Above, Place, Grasp)],
+          subgoals: monitor(not(touching(Hand)), entity_lost,
+                            seq([ achieve(hand_at_pose(Hand, Above, Grasp)),
+                                  achieve(hand_at_pose_via(Hand, Place, Grasp, [])) ])),
+          recover: [entity_lost],
+          description: "Bring the held entity down onto the location."
+        }).
+
+plans:plan(entity_dropped(Entity, both, Location),
+    plan{ level: basic_manipulation,
+          inputs: [entity-Entity, hand-both, location-Location],
+          heuristics: [two_hand_drop(Entity, Location, LeftAbove, RightAbove, Left, Right)],
+          subgoals: seq([ achieve(hands_at_pose(LeftAbove, RightAbove, side)),
+                          achieve(hands_at_pose(Left, Right, side)) ]),
+          description: "Bring an entity held with both hands down onto the location."
+        }).
+
+plans:plan(entity_unhanded(Entity, Hand),
+    plan{ level: basic_manipulation,
+          inputs: [entity-Entity, hand-Hand],
+          heuristics: [one_hand(Hand), opening_velocity(Hand, V), retreat_position(Hand, Retreat, Grasp)],
+          subgoals: seq([ achieve(hand_not_gripping_with_end_vel(Hand, V)),
+                          tell(belief_released(Hand)),
+                          achieve(hand_at_pose_via(Hand, Retreat, Grasp, [])) ]),
+          description: "Open the hand and withdraw it from the entity."
+        }).
+
+plans:plan(entity_unhanded(Entity, both),
+    plan{ level: basic_manipulation,
+          inputs: [entity-Entity, hand-both],
+          heuristics: [opening_velocity(left, V)],
+          subgoals: seq([ par([ achieve(hand_not_gripping_with_end_vel(left, V)),
+                                achieve(hand_not_gripping_with_end_vel(right, V)) ]),
+                          tell(belief_released(both)),
+                          achieve(arms_idle) ]),
+          description: "Open both hands and withdraw them."
+        }).
+
+% Doors and drawers: grip the handle, move it along its articulation, let go.
+plans:plan(articulation_at_pos(Part, Position),
+    plan{ level: basic_manipulation,
+          inputs: [part-Part, position-Position],
+          heuristics: [ articulation_hand(Part, Hand),
+                        handle_grip(Part, Hand, Approach, Handle, Grasp),
+                        articulation_path(Part, Position, Via, End),
+                        closing_velocity(Part, V) ],
+          subgoals: seq([ achieve(gripper_opened(Hand)),
+                          achieve(hand_at_pose(Hand, Approach, Grasp)),
+                          achieve(hand_at_pose_via(Hand, Handle, Grasp, [])),
+                          achieve(hand_gripping_with_end_vel(Hand, V, 0.0)),
+                          achieve(hand_at_pose_via(Hand, End, Grasp, Via)),
+                          achieve(hand_not_gripping_with_end_vel(Hand, 0.5)),
+                          achieve(arm_at_idle_pose(Hand)) ]),
+          recover: [container_stuck],
+          description: "Move a door about its hinge or a drawer along its slide by its handle."
+        }).
+
+plans:plan(gripper_dried(Hand),
+    plan{ level: basic_manipulation,
+          inputs: [hand-Hand],
+          subgoals: achieve(gripper_dry(Hand)),
+          description: "Dry a wet, slippery gripper."
+        }).
+
+plans:holds(entity_gripped(Entity, Hand)) :-
+    heuristics:entity_in_hand(Entity, Hand).
+plans:holds(arms_idle) :-
+    heuristics:arm_idle(left),
+    heuristics:arm_idle(right).
+plans:holds(articulation_at_pos(Part, Position)) :-
+    heuristics:articulation_believed_at(Part, Position).

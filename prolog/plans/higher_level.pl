@@ -1,0 +1,130 @@
+:- module(higher_level, []).
+
+/** <module> Plans of the higher-level manipulation layer
+
+General, restartable plans with no preconditions: they analyse the situation first
+(perceive the entity, open what encloses it) and then choose their subgoals. Auxiliary
+goals prepare the world (open the cupboard) and stabilise it afterwards (close it).
+
+    ?- plan_slot(entity_picked_up, prepare, P).
+    P = [enclosing_entity_opened(_E, _C)].
+*/
+
+:- multifile plans:plan/2, plans:holds/1.
+
+% The paper's perceive goal: use the designator's reference if it is still valid, else
+% look from here, then at the places where such things are usually kept.
+plans:plan(entity_perceived(Entity),
+    plan{ level: higher_level,
+          inputs: [entity-Entity],
+          heuristics: [search_steps(Entity, Steps)],
+          subgoals: try_in_order(Steps),
+          recover: [object_not_found],
+          description: "Find an object that matches the designator: check the reference it has, else search the places where such things are kept."
+        }).
+
+plans:plan(place_inspected(Place),
+    plan{ level: higher_level,
+          inputs: [place-Place],
+          heuristics: [view_pose(Place, Pose, Tilt)],
+          subgoals: seq([ achieve(arms_idle),
+                          achieve(robot_at_pose(Pose)),
+                          achieve(entity_opened(Place)),
+                          achieve(camera_pointed(0.0, Tilt, 1.0)) ]),
+          description: "Stand in front of a place, open it if it is closed, and look at it."
+        }).
+
+% Figure 4 of the paper.
+plans:plan(entity_picked_up(Entity, Hand),
+    plan{ level: higher_level,
+          inputs: [entity-Entity, hand-Hand],
+          heuristics: [ entity_container(Entity, Container),
+                        gripping_hand(Entity, Hand),
+                        grip_standing_pose(Entity, Hand, Pose) ],
+          prepare: [enclosing_entity_opened(Entity, Container)],
+          subgoals: seq([ achieve(robot_at_pose_with_end_vel(Pose, 0.0)),
+                          perceive(Entity),
+                          achieve(entity_gripped(Entity, Hand)),
+                          achieve(entity_lifted(Entity, Hand)) ]),
+          cleanup: [entity_closed(Container)],
+          recover: [entity_lost, grip_failure],
+          description: "Search the entity described by the designator. If it is already gripped do nothing; otherwise grip and lift it at a suitable location."
+        }).
+
+plans:plan(entity_put_down(Entity, Location, Hand),
+    plan{ level: higher_level,
+          inputs: [entity-Entity, location-Location, hand-Hand],
+          heuristics: [ location_point(Location, Entity, Point),
+                        put_down_standing_pose(Point, Hand, Pose) ],
+          subgoals: seq([ achieve(robot_at_pose_with_end_vel(Pose, 0.0)),
+                          wait_for(believed(location_free(Point, Entity)), 0.0, location_occupied),
+                          achieve(entity_dropped(Entity, Hand, Point)),
+                          achieve(entity_unhanded(Entity, Hand)),
+                          tell(belief_placed(Entity, Point)) ]),
+          cleanup: [arms_idle],
+          recover: [location_occupied, entity_lost],
+          description: "Put the held entity down at a free spot of the location."
+        }).
+
+% The carrying plan knows both ends, so it chooses the hand from the start and the
+% target location (paper, Combining Plan Steps).
+plans:plan(entity_transported(Entity, Location),
+    plan{ level: higher_level,
+          inputs: [entity-Entity, location-Location],
+          heuristics: [carry_hand(Entity, Location, Hand)],
+          subgoals: seq([ achieve(entity_picked_up(Entity, Hand)),
+                          achieve(entity_put_down(Entity, Location, Hand)) ]),
+          recover: [grip_failure, entity_lost, location_occupied, navigation_blocked],
+          description: "Carry a perceived entity to a location with the hand that suits both ends."
+        }).
+
+plans:plan(entity_placed_at_location(Entity0, Location0),
+    plan{ level: higher_level,
+          inputs: [entity-Entity0, location-Location0],
+          heuristics: [ designator_id(Entity0, Entity),
+                        designator_id(Location0, Location) ],
+          subgoals: seq([ achieve(entity_perceived(Entity)),
+                          achieve(entity_transported(Entity, Location)) ]),
+          recover: [object_not_found, grip_failure, entity_lost],
+          description: "Put an entity described by a designator at a location described by a designator."
+        }).
+
+plans:plan(enclosing_entity_opened(_Entity, Container),
+    plan{ level: higher_level,
+          inputs: [container-Container],
+          subgoals: achieve(entity_opened(Container)),
+          description: "Open what encloses the entity, if anything does."
+        }).
+
+plans:plan(entity_opened(Container),
+    plan{ level: higher_level,
+          inputs: [container-Container],
+          heuristics: [container_part(Container, Part)],
+          prepare: [arms_idle],
+          subgoals: seq([ achieve(robot_outside_door_range(Part)),
+                          achieve(articulation_at_pos(Part, open)) ]),
+          recover: [container_stuck],
+          description: "Open a cupboard, dishwasher or drawer by its door or front."
+        }).
+
+plans:plan(entity_closed(Container),
+    plan{ level: higher_level,
+          inputs: [container-Container],
+          heuristics: [container_part(Container, Part)],
+          prepare: [arms_idle],
+          subgoals: seq([ achieve(robot_outside_door_range(Part)),
+                          achieve(articulation_at_pos(Part, closed)) ]),
+          recover: [container_stuck],
+          description: "Close a cupboard, dishwasher or drawer again."
+        }).
+
+plans:holds(entity_perceived(Entity)) :-
+    heuristics:designator_has_reference(Entity).
+plans:holds(entity_picked_up(Entity, Hand)) :-
+    heuristics:entity_in_hand(Entity, Hand).
+plans:holds(enclosing_entity_opened(_, Container)) :-
+    heuristics:container_open_or_none(Container).
+plans:holds(entity_opened(Container)) :-
+    heuristics:container_open_or_none(Container).
+plans:holds(entity_closed(Container)) :-
+    heuristics:container_closed_or_none(Container).

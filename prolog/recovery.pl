@@ -1,0 +1,79 @@
+:- module(recovery,
+          [ recovery_decision/4,        % +Goal, +Failure, +Attempt, -Decision
+            recovery_rule/4             % ?GoalName, ?Kind, ?Budget, ?Recovery
+          ]).
+:- use_module(library(error), [must_be/2]).
+
+/** <module> Failure recovery: what the recover slot of a plan does with a failure
+
+A failure that reaches a plan is reported as a fact (beliefs:failure_report/1) and
+answered by the first rule of recovery_rule/4 for the plan's goal and the failure's
+kind whose budget the attempt has not used up: retry (after a recovery plan), return,
+or propagate (after a recovery plan). Without a rule, or with its budget spent, the
+failure propagates to the parent plan, which may know better: the carrying plan dries
+a wet gripper when picking up failed to grip twice.
+
+    ?- recovery_rule(entity_picked_up, entity_lost, Budget, Recovery).
+*/
+
+%!  recovery_rule(?GoalName, ?Kind, ?Budget, ?Recovery) is nondet.
+%
+%   Recovery is retry(Plan), return or propagate(Plan), allowed for Budget attempts.
+%   Plan may mention the goal's arguments through goal_arg(N).
+
+recovery_rule(entity_gripped, grip_failure, 1,
+              propagate(seq([tell(belief_released(goal_arg(2))),
+                             achieve(arms_idle)]))).
+recovery_rule(entity_picked_up, grip_failure, 2,
+              retry(seq([tell(object_moved(goal_arg(1))),
+                         achieve(arms_idle),
+                         achieve(entity_perceived(goal_arg(1)))]))).
+recovery_rule(entity_picked_up, entity_lost, 2,
+              retry(seq([tell(belief_released(goal_arg(2))),
+                         tell(object_moved(goal_arg(1))),
+                         achieve(arms_idle),
+                         achieve(entity_perceived(goal_arg(1)))]))).
+recovery_rule(entity_picked_up, navigation_blocked, 2, retry(seq([]))).
+recovery_rule(entity_put_down, location_occupied, 3, retry(seq([]))).
+recovery_rule(entity_put_down, navigation_blocked, 2, retry(seq([]))).
+recovery_rule(entity_transported, grip_failure, 1,
+              retry(seq([achieve(gripper_dried(left)), achieve(gripper_dried(right))]))).
+recovery_rule(entity_transported, entity_lost, 1,
+              retry(seq([achieve(arms_idle),
+                         tell(object_moved(goal_arg(1))),
+                         achieve(entity_perceived(goal_arg(1)))]))).
+recovery_rule(entity_placed_at_location, entity_lost, 1, retry(seq([]))).
+recovery_rule(articulation_at_pos, container_stuck, 2,
+              retry(seq([achieve(hand_not_gripping_with_end_vel(right, 0.05)),
+                         achieve(arm_at_idle_pose(right))]))).
+recovery_rule(articulation_at_pos, grip_failure, 2,
+              retry(seq([achieve(arm_at_idle_pose(right))]))).
+recovery_rule(entity_opened, container_stuck, 1, retry(seq([]))).
+recovery_rule(entity_closed, container_stuck, 1, retry(seq([]))).
+
+%!  recovery_decision(+Goal, +Failure:dict, +Attempt:integer, -Decision) is det.
+%
+%   Reports Failure as a fact and decides: Decision is retry(Plan), return or
+%   propagate(Plan) with Plan a control structure (seq([]) for none).
+
+recovery_decision(Goal, Failure, Attempt, Decision) :-
+    must_be(callable, Goal),
+    must_be(positive_integer, Attempt),
+    get_dict(kind, Failure, Kind0),
+    atom_string(Kind, Kind0),
+    beliefs:failure_report(Failure.put(_{goal_term: Goal, attempt: Attempt})),
+    functor(Goal, Name, _),
+    (   recovery_rule(Name, Kind, Budget, Recovery0),
+        Attempt =< Budget
+    ->  bind_goal_args(Recovery0, Goal, Decision)
+    ;   Decision = propagate(seq([]))
+    ).
+
+bind_goal_args(goal_arg(N), Goal, Arg) :- !,
+    arg(N, Goal, Arg).
+bind_goal_args(Term, Goal, Bound) :-
+    compound(Term), !,
+    Term =.. [F|Args],
+    maplist([A, B]>>bind_goal_args(A, Goal, B), Args, BoundArgs),
+    Bound =.. [F|BoundArgs].
+bind_goal_args(Term, _, Term).

@@ -1,0 +1,79 @@
+"""The janus bridge: the one module through which Python talks to the knowledge base.
+
+Query strings are constants; values travel in the inputs dict. Prolog exceptions become
+``KBError`` with the Prolog message intact.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any, Iterator
+
+from .swipl_home import PROJECT_ROOT, ensure_swi_home
+
+ensure_swi_home()
+import janus_swi as janus  # noqa: E402  (must follow ensure_swi_home)
+
+KB_FILE = PROJECT_ROOT / "prolog" / "kb.pl"
+EXECUTIVE_FILE = PROJECT_ROOT / "prolog" / "executive.pl"
+
+
+class KBError(Exception):
+    """A Prolog error raised by a query, with its message as Prolog prints it."""
+
+    def __init__(self, message: str, term: str = "") -> None:
+        super().__init__(message)
+        self.term = term
+
+
+def _kb_error(error: Exception) -> KBError:
+    text = str(error)
+    term = ""
+    if isinstance(error, janus.PrologError):
+        term = str(getattr(error, "term", "") or "")
+    return KBError(text, term)
+
+
+class KnowledgeBase:
+    """The Prolog knowledge base, loaded once per process (Prolog is one per process)."""
+
+    _loaded: set[Path] = set()
+
+    def __init__(self, files: tuple[Path, ...] = (KB_FILE, EXECUTIVE_FILE)) -> None:
+        for file in files:
+            if file not in KnowledgeBase._loaded:
+                try:
+                    janus.consult(str(file))
+                except janus.PrologError as error:
+                    raise _kb_error(error) from None
+                KnowledgeBase._loaded.add(file)
+
+    def once(self, query: str, inputs: dict[str, Any] | None = None) -> dict[str, Any] | None:
+        """First solution of ``query`` as a dict of its variables, or None if it fails."""
+        try:
+            answer = janus.query_once(query, dict(inputs or {}))
+        except janus.PrologError as error:
+            raise _kb_error(error) from None
+        return answer if answer.get("truth") is True else None
+
+    def holds(self, query: str, inputs: dict[str, Any] | None = None) -> bool:
+        return self.once(query, inputs) is not None
+
+    def solutions(self, query: str, inputs: dict[str, Any] | None = None,
+                  limit: int | None = None) -> list[dict[str, Any]]:
+        """All (or the first ``limit``) solutions of ``query``."""
+        found: list[dict[str, Any]] = []
+        try:
+            for answer in self._iterate(query, inputs):
+                found.append(answer)
+                if limit is not None and len(found) >= limit:
+                    break
+        except janus.PrologError as error:
+            raise _kb_error(error) from None
+        return found
+
+    def _iterate(self, query: str, inputs: dict[str, Any] | None) -> Iterator[dict[str, Any]]:
+        solutions = janus.query(query, dict(inputs or {}))
+        try:
+            yield from solutions
+        finally:
+            solutions.close()

@@ -1,0 +1,132 @@
+"""The executive: runs a goal's plan against the simulator, tick by tick.
+
+Each control tick reads the robot's state into the fluents and the beliefs, feeds the
+camera's percepts to the beliefs every ``percept_period`` seconds, steps the task tree
+once, then steps the physics. Nothing here reads the simulator's ground truth: the plans
+see the robot's own state and what it perceived.
+"""
+from __future__ import annotations
+
+import time as wallclock
+from dataclasses import dataclass, field
+from typing import Any
+
+from .bridge import KnowledgeBase
+from .conditions import FluentRegistry
+from .interpreter import Interpreter
+from .tasks import Context, Task, TaskStatus
+from .trace import Trace
+
+Q_RESET = "executive:executive_reset"
+Q_CHECK = "plans:plan_check"
+Q_ROBOT_STATE = "beliefs:robot_state_update(S)"
+Q_PERCEPTS = "beliefs:belief_percepts(P, T, _Objects)"
+Q_BELIEVED = "executive:executive_believed(Q)"
+Q_CONNECT = "geometry:geometry_connect(O)"
+Q_DISCONNECT = "geometry:geometry_disconnect"
+
+
+@dataclass
+class RunResult:
+    """The outcome of one run of a goal."""
+
+    goal: str
+    seed: int
+    success: bool
+    sim_time_s: float
+    wall_time_s: float
+    step_time_s: float
+    ticks: int
+    failure: dict[str, Any] | None
+    failures: list[dict[str, Any]] = field(default_factory=list)
+    injected_faults: list[dict[str, Any]] = field(default_factory=list)
+
+    def summary(self) -> dict[str, Any]:
+        return {"goal": self.goal, "seed": self.seed, "success": self.success,
+                "sim_time_s": round(self.sim_time_s, 3), "wall_time_s": round(self.wall_time_s, 3),
+                "failures": self.failures, "injected_faults": self.injected_faults,
+                "final_failure": self.failure}
+
+
+class Executive:
+    """Runs goals on one simulator with one knowledge base."""
+
+    def __init__(self, sim: Any, kb: KnowledgeBase, trace: Trace | None = None,
+                 steps_per_tick: int = 8, percept_period: float = 0.5) -> None:
+        self.sim = sim
+        self.kb = kb
+        self.trace = trace if trace is not None else Trace()
+        self.steps_per_tick = steps_per_tick
+        self.percept_period = percept_period
+        self.fluents = FluentRegistry(lambda q: kb.holds(Q_BELIEVED, {"Q": q}))
+        self.interpreter = Interpreter(kb, sim.robot, self.fluents, self.perceive_now)
+        self._next_percept = 0.0
+        self.tick_seconds: list[float] = []
+
+    def perceive_now(self) -> None:
+        """Feed what the camera sees now to the beliefs."""
+        percepts = [p.as_dict() for p in self.sim.perceive()]
+        self.kb.once(Q_PERCEPTS, {"P": percepts, "T": round(self.sim.time, 6)})
+        self.fluents.refresh_beliefs()
+        self._next_percept = self.sim.time + self.percept_period
+
+    def _update_robot_state(self) -> None:
+        state = self.sim.robot.state()
+        self.fluents.update_from_state(state)
+        self.kb.once(Q_ROBOT_STATE, {"S": self.sim.robot.belief_dict(state)})
+
+    def run(self, goal: str, seed: int, time_limit: float = 1800.0, measure_ticks: bool = False) -> RunResult:
+        """Achieve ``goal`` (a goal term as text); returns when it ended or time ran out."""
+        self.kb.once(Q_RESET)
+        self.kb.once(Q_CHECK)
+        self.kb.once(Q_CONNECT, {"O": self.sim.geometry()})
+        ctx = Context(trace=self.trace, make=self.interpreter, time=self.sim.time)
+        root: Task = self.interpreter({"op": "achieve", "goal": goal}, None)
+        wall0 = wallclock.perf_counter()
+        step0 = self.sim.step_seconds
+        ticks = 0
+        try:
+            self._update_robot_state()
+            self.perceive_now()
+            while True:
+                t0 = wallclock.perf_counter() if measure_ticks else 0.0
+                ctx.time = self.sim.time
+                ctx.tick = ticks
+                self._update_robot_state()
+                if self.sim.time >= self._next_percept:
+                    self.perceive_now()
+                status = root.tick(ctx)
+                if measure_ticks:
+                    self.tick_seconds.append(wallclock.perf_counter() - t0)
+                if status.ended:
+                    break
+                if self.sim.time >= time_limit:
+                    root.stop(ctx)
+                    break
+                self.sim.step(self.steps_per_tick)
+                ticks += 1
+        finally:
+            self.kb.once(Q_DISCONNECT)
+        wall = wallclock.perf_counter() - wall0
+        success = root.status is TaskStatus.SUCCEEDED
+        return RunResult(goal=goal, seed=seed, success=success, sim_time_s=self.sim.time,
+                         wall_time_s=wall, step_time_s=self.sim.step_seconds - step0, ticks=ticks,
+                         failure=root.failure.to_dict() if root.failure else None,
+                         failures=failure_summary(self.trace),
+                         injected_faults=[{"kind": f.kind, "time": round(f.time, 3), "detail": f.detail}
+                                          for f in self.sim.injected_faults()])
+
+
+def failure_summary(trace: Trace) -> list[dict[str, Any]]:
+    """Each failure that reached a plan's recover slot, once, with whether it was
+    recovered (a handler on its way up retried or returned, and that plan succeeded)."""
+    ends = {e.task: e.data.get("status") for e in trace.of_kind("end")}
+    seen: dict[tuple[str, float, str], dict[str, Any]] = {}
+    for event in trace.of_kind("recover"):
+        origin = event.data.get("origin", {})
+        key = (event.data["failure"], origin.get("time", event.time), origin.get("goal", ""))
+        entry = seen.setdefault(key, {"kind": key[0], "goal": key[2], "time": round(key[1], 3),
+                                      "recovered": False})
+        if event.data["decision"] in ("retry", "return") and ends.get(event.task) == "succeeded":
+            entry["recovered"] = True
+    return list(seen.values())

@@ -1,0 +1,206 @@
+"""The plan interpreter: turns the plan dicts of the knowledge base into tasks.
+
+Control structures come from ``tasks``; the leaves are here: ``achieve`` (expanded
+through the knowledge base when it starts, skipped when the goal holds, checked again
+after), ``perform`` (a basic goal of the robot interface), ``perceive`` (bind a
+designator to what the camera sees now) and ``tell`` (a belief update).
+"""
+from __future__ import annotations
+
+from typing import Any, Callable, Protocol
+
+from .bridge import KnowledgeBase
+from .conditions import FluentRegistry, compile_condition
+from .failures import Failure, PlanError, PlanFailure
+from .tasks import (Context, Decision, Fail, Monitor, Par, Pursue, Seq, Task, TaskStatus,
+                    TryInOrder, WaitFor, Whenever, WithFailureHandling)
+
+Q_PLAN = "executive:executive_plan(G, P)"
+Q_HOLDS = "executive:executive_holds(G)"
+Q_ACHIEVED = "executive:executive_achieved(G)"
+Q_POSTCONDITION = "executive:executive_postcondition(G, R)"
+Q_RECOVERY = "executive:executive_recovery(G, F, N, D)"
+Q_TELL = "executive:executive_tell(F)"
+Q_PERCEIVE = "executive:executive_perceive(D, O)"
+
+
+class Robot(Protocol):
+    def start(self, goal: str, params: dict[str, Any]) -> Any: ...
+
+
+def failure_from_dict(data: dict[str, Any], time: float) -> Failure:
+    return Failure(kind=str(data["kind"]), goal=str(data.get("goal", "")),
+                   parameters=dict(data.get("parameters") or {}), time=time)
+
+
+class Interpreter:
+    """Makes tasks from plan specs; the ``make`` of the task Context."""
+
+    def __init__(self, kb: KnowledgeBase, robot: Robot, fluents: FluentRegistry,
+                 perceive_now: Callable[[], None]) -> None:
+        self.kb = kb
+        self.robot = robot
+        self.fluents = fluents
+        self.perceive_now = perceive_now
+
+    def __call__(self, spec: Any, parent: Task | None) -> Task:
+        if not isinstance(spec, dict) or "op" not in spec:
+            raise PlanError(f"malformed plan node {spec!r}")
+        op = spec["op"]
+        if op in ("seq", "par", "pursue", "try_in_order"):
+            cls = {"seq": Seq, "par": Par, "pursue": Pursue, "try_in_order": TryInOrder}[op]
+            return cls(list(spec["children"]), parent)
+        if op == "with_failure_handling":
+            goal = spec["goal"]
+            return WithFailureHandling(spec["body"], self._handler(goal), parent, label=goal)
+        if op == "monitor":
+            return Monitor(compile_condition(spec["condition"], self.fluents), str(spec["failure"]),
+                           spec["body"], parent, label=_label(parent))
+        if op == "wait_for":
+            timeout = spec.get("timeout")
+            return WaitFor(compile_condition(spec["condition"], self.fluents),
+                           None if timeout in (None, "null") else float(timeout),
+                           None if spec.get("failure") in (None, "null") else str(spec["failure"]),
+                           parent, label=_label(parent))
+        if op == "whenever":
+            return Whenever(compile_condition(spec["condition"], self.fluents), spec["body"], parent)
+        if op == "achieve":
+            return Achieve(spec["goal"], self, parent)
+        if op == "perform":
+            return Perform(str(spec["goal"]), dict(spec.get("params") or {}), self, parent)
+        if op == "perceive":
+            return Perceive(spec["designator"], self, parent)
+        if op == "tell":
+            return Tell(spec["fact"], self, parent)
+        if op == "fail":
+            return Fail(failure_from_dict(spec["failure"], 0.0), parent, label=spec["failure"].get("goal", ""))
+        raise PlanError(f"unknown control structure {op!r} in plan node {spec!r}")
+
+    def _handler(self, goal: str) -> Callable[[Failure, int, Context], Decision]:
+        def handle(failure: Failure, attempt: int, ctx: Context) -> Decision:
+            answer = self.kb.once(Q_RECOVERY, {"G": goal, "F": failure.to_dict(), "N": attempt})
+            if answer is None:
+                return Decision("propagate", reason="no recovery decision")
+            decision = answer["D"]
+            recovery = decision.get("recovery")
+            return Decision(str(decision["action"]), None if recovery in (None, "null") else recovery,
+                            reason=f"recover slot of {goal}")
+        return handle
+
+
+def _label(parent: Task | None) -> str:
+    while parent is not None:
+        if isinstance(parent, Achieve):
+            return parent.goal
+        parent = parent.parent
+    return ""
+
+
+class Achieve(Task):
+    """A goal: skipped when it holds, else expanded to its plan, checked again after."""
+
+    kind = "achieve"
+
+    def __init__(self, goal: str, interpreter: Interpreter, parent: Task | None) -> None:
+        super().__init__(goal, parent, label=goal)
+        self.goal = goal
+        self.interpreter = interpreter
+        self.body: Task | None = None
+
+    def on_start(self, ctx: Context) -> None:
+        kb = self.interpreter.kb
+        if kb.holds(Q_HOLDS, {"G": self.goal}):
+            ctx.trace.emit("skip", self.id, ctx.time, reason="goal holds")
+            self.succeed(ctx)
+            return
+        answer = kb.once(Q_PLAN, {"G": self.goal})
+        if answer is None:
+            raise PlanError(f"no plan for goal {self.goal}")
+        plan = answer["P"]
+        if plan.get("op") == "fail":
+            raise PlanFailure(failure_from_dict(plan["failure"], ctx.time))
+        self.body = self.child(ctx, plan)
+
+    def on_tick(self, ctx: Context) -> None:
+        status = self.body.tick(ctx)
+        if status is TaskStatus.SUCCEEDED:
+            kb = self.interpreter.kb
+            check = kb.once(Q_POSTCONDITION, {"G": self.goal})
+            verdict = str(check["R"]) if check else "ok"
+            if verdict != "ok":
+                raise PlanFailure(Failure(verdict, goal=self.goal,
+                                          parameters={"postcondition": "does not hold"}, time=ctx.time))
+            kb.once(Q_ACHIEVED, {"G": self.goal})
+            self.succeed(ctx, self.body.result)
+        elif status is TaskStatus.FAILED:
+            self.fail(ctx, self.body.failure)
+
+
+class Perform(Task):
+    """A basic goal of the robot interface, running while the simulator steps."""
+
+    kind = "perform"
+
+    def __init__(self, goal: str, params: dict[str, Any], interpreter: Interpreter,
+                 parent: Task | None) -> None:
+        super().__init__(params, parent, label=goal)
+        self.goal = goal
+        self.params = {k: v for k, v in params.items() if v not in (None, "null")}
+        self.interpreter = interpreter
+        self.handle: Any = None
+
+    def trace_data(self) -> dict[str, Any]:
+        return {"params": self.params}
+
+    def on_start(self, ctx: Context) -> None:
+        try:
+            self.handle = self.interpreter.robot.start(self.goal, self.params)
+        except (ValueError, KeyError, TypeError) as error:
+            raise PlanError(f"basic goal {self.goal} {self.params}: {error}") from None
+
+    def on_tick(self, ctx: Context) -> None:
+        status = self.handle.status.name
+        if status == "SUCCEEDED":
+            self.succeed(ctx, dict(self.handle.result or {}))
+        elif status == "FAILED":
+            failure = self.handle.failure
+            raise PlanFailure(Failure(failure.kind, goal=self.goal, parameters=dict(failure.detail),
+                                      time=ctx.time))
+
+    def on_stop(self, ctx: Context) -> None:
+        if self.handle is not None:
+            self.handle.cancel()
+
+
+class Perceive(Task):
+    """Looks now and binds the designator to the best matching believed object."""
+
+    kind = "perceive"
+
+    def __init__(self, designator: str, interpreter: Interpreter, parent: Task | None) -> None:
+        super().__init__(designator, parent, label=f"perceive({designator})")
+        self.designator = designator
+        self.interpreter = interpreter
+
+    def on_tick(self, ctx: Context) -> None:
+        self.interpreter.perceive_now()
+        answer = self.interpreter.kb.once(Q_PERCEIVE, {"D": self.designator})
+        if answer is None:
+            raise PlanFailure(Failure("object_not_found", goal=self.label,
+                                      designator=self.designator, time=ctx.time))
+        ctx.trace.emit("bind", self.id, ctx.time, designator=self.designator, object=answer["O"])
+        self.succeed(ctx, answer["O"])
+
+
+class Tell(Task):
+    """A belief update that a plan makes, such as the hand now holding the entity."""
+
+    kind = "tell"
+
+    def __init__(self, fact: str, interpreter: Interpreter, parent: Task | None) -> None:
+        super().__init__(fact, parent, label=fact)
+        self.interpreter = interpreter
+
+    def on_tick(self, ctx: Context) -> None:
+        self.interpreter.kb.once(Q_TELL, {"F": self.spec})
+        self.succeed(ctx)

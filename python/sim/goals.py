@@ -1,0 +1,79 @@
+"""Goal handles: the outcome of a basic goal as the executive sees it.
+
+A basic goal runs while `Sim.step` is called and ends in success or in a failure of one of
+the eight kinds the paper monitors; there is no third way out.
+"""
+from __future__ import annotations
+
+import enum
+from dataclasses import dataclass, field
+from typing import Any
+
+FAILURE_KINDS = ("entity_lost", "grip_failure", "object_not_found", "location_unreachable",
+                 "navigation_blocked", "container_stuck", "location_occupied", "hand_unavailable")
+
+
+class GoalStatus(enum.Enum):
+    """The state of a basic goal."""
+
+    RUNNING = "running"
+    SUCCEEDED = "succeeded"
+    FAILED = "failed"
+
+
+@dataclass(frozen=True)
+class Failure:
+    """Why a goal failed: one of FAILURE_KINDS and a detail dict (reason, values)."""
+
+    kind: str
+    detail: dict[str, Any] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        if self.kind not in FAILURE_KINDS:
+            raise ValueError(f"unknown failure kind {self.kind!r}")
+
+
+class GoalError(Exception):
+    """Raised inside a controller to end its goal with a failure."""
+
+    def __init__(self, kind: str, **detail: Any) -> None:
+        super().__init__(kind, detail)
+        self.failure = Failure(kind, detail)
+
+
+class GoalHandle:
+    """The executive's view of one running basic goal."""
+
+    def __init__(self, name: str, params: dict[str, Any], started: float) -> None:
+        self.name = name
+        self.params = params
+        self.started = started
+        self.ended: float | None = None
+        self.status = GoalStatus.RUNNING
+        self.failure: Failure | None = None
+        self.result: dict[str, Any] = {}
+        self.cancelled = False
+
+    @property
+    def done(self) -> bool:
+        """True once the goal succeeded or failed."""
+        return self.status is not GoalStatus.RUNNING
+
+    def succeed(self, time: float, **result: Any) -> None:
+        """End the goal successfully with a result dict."""
+        if not self.done:
+            self.status, self.ended = GoalStatus.SUCCEEDED, time
+            self.result.update(result)
+
+    def fail(self, time: float, failure: Failure) -> None:
+        """End the goal with a failure."""
+        if not self.done:
+            self.status, self.ended, self.failure = GoalStatus.FAILED, time, failure
+
+    def cancel(self) -> None:
+        """Ask the controller to stop; the goal fails at the next tick with detail cancelled."""
+        self.cancelled = True
+
+    def __repr__(self) -> str:
+        tail = f" {self.failure.kind}" if self.failure else ""
+        return f"<GoalHandle {self.name} {self.status.value}{tail}>"
