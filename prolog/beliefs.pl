@@ -738,7 +738,8 @@ report_key(Dict, Key, Value) :-
 %!  beliefs_reset is det.
 %
 %   Forget every belief: objects, part states, robot state, holdings, reports.  The
-%   semantic map stays.
+%   semantic map stays.  The erased clauses are collected at once, so that a run after
+%   a large one does not walk their remains.
 
 beliefs_reset :-
     maplist(retractall,
@@ -747,7 +748,8 @@ beliefs_reset :-
               name_counter_(_, _), moved_(_, _), part_state_(_, _, _),
               robot_state_(_, _), holding_(_, _, _), now_(_), failure_(_, _, _, _, _),
               goal_outcome_(_, _, _, _)
-            ]).
+            ]),
+    garbage_collect_clauses.            % drop the erased clauses from the indexes now
 :- det(beliefs_reset/0).
 
 %!  janus_value(+Value, -Plain) is det.
@@ -764,11 +766,11 @@ janus_value(Value, Plain) :-
     ;   string(Value)
     ->  atom_string(Plain, Value)
     ;   is_dict(Value)
-    ->  dict_pairs(Value, _, Pairs0),
+    ->  dict_pairs(Value, Tag, Pairs0),
         pairs_keys_values(Pairs0, Keys, Values0),
         maplist(janus_value, Values0, Values),
         pairs_keys_values(Pairs, Keys, Values),
-        dict_pairs(Plain, _, Pairs)
+        dict_pairs(Plain, Tag, Pairs)
     ;   is_list(Value)
     ->  maplist(janus_value, Value, Plain)
     ;   compound(Value),

@@ -211,7 +211,9 @@ input_value(Name, Options, Key-_, Value) :-
 
 executive_reset :-
     beliefs_reset,
-    retractall(heuristics:designator_memo(_, _)).
+    designators_reset,
+    retractall(heuristics:designator_memo(_, _)),
+    retractall(heuristics:grip_record(_, _, _, _)).
 
 %!  plan_dict(+Plan, -Dict) is det.
 %

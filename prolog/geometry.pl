@@ -71,6 +71,11 @@ geometry_connected :-
 
 geometric_property(Query, Answer) :-
     must_be(nonvar, Query),
+    answer(Query, Answer0),
+    Answer = Answer0.
+:- det(geometric_property/2).
+
+answer(Query, Answer) :-
     (   query_call(Query, Method, Call)
     ->  true
     ;   domain_error(geometric_query, Query)
@@ -81,7 +86,6 @@ geometric_property(Query, Answer) :-
         truth(Result, Answer)
     ;   Answer = unknown
     ).
-:- det(geometric_property/2).
 
 query_call(reachable(Arm, [X, Y, Z], Grasp), reachable,
            reachable(Arm, X, Y, Z, Grasp)).

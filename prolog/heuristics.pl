@@ -1,14 +1,16 @@
 :- module(heuristics,
           [ robot_parameter/2           % ?Name, ?Value
           ]).
-:- use_module(library(lists), [member/2, nth0/3, last/2, min_member/2]).
+:- use_module(library(lists), [member/2, append/3]).
+:- use_module(library(aggregate), [aggregate_all/3]).
 :- use_module(library(apply), [maplist/3, foldl/4, include/3]).
 :- use_module(library(pairs), [pairs_values/2]).
 :- use_module(designators).
+:- use_module(designators/entities, [entity_radius/2]).
 :- use_module(beliefs).
 :- use_module(semantic_map).
 :- use_module(ontology).
-:- use_module(geometry).
+:- use_module(articulations).
 
 /** <module> Heuristics: the parameters that plans abstract from
 
@@ -28,7 +30,9 @@ instance plan_failure(hand_unavailable, Context).
 robot_parameter(base_radius, 0.26).
 robot_parameter(shoulder_lateral, 0.22).
 robot_parameter(stand_off, 0.42).            % base centre to a furniture front, m
-robot_parameter(view_distance, 1.1).         % base centre to a place being looked at, m
+robot_parameter(view_distance, 1.0).         % base centre to a place being looked at, m
+robot_parameter(camera_height, 1.45).
+robot_parameter(camera_behind_centre, 0.12).
 robot_parameter(finger_velocity, 0.05).      % m/s
 robot_parameter(lift_height, 0.12).
 robot_parameter(approach_height, 0.10).
@@ -42,7 +46,7 @@ throw_failure(Kind, Context) :-
 % The robot's own state
 
 robot_near_pose([X, Y, Yaw]) :-
-    robot_pose([RX, RY, RYaw]),
+    robot_base_pose([RX, RY, RYaw]),
     robot_parameter(pose_tolerance, Tol),
     robot_parameter(yaw_tolerance, YTol),
     hypot(X - RX, Y - RY, D),
@@ -53,7 +57,16 @@ robot_near_pose([X, Y, Yaw]) :-
     ).
 
 arm_idle(Hand) :-
-    robot_arm_idle(Hand).
+    robot_state(idle, Idle),
+    get_dict(Hand, Idle, true).
+
+%   hand_position(+Hand, -Position): where the robot's state says the hand is.
+hand_position(Hand, Position) :-
+    (   robot_state(hand_positions, Hands),
+        get_dict(Hand, Hands, Position)
+    ->  true
+    ;   throw_failure(hand_unavailable, _{hand: Hand, reason: "hand position unknown"})
+    ).
 
 hypot(DX, DY, D) :-
     D is sqrt(DX*DX + DY*DY).
@@ -103,7 +116,7 @@ entity_in_hand(Entity, Hand) :-
 
 entity_container(Entity, Container) :-
     entity_object(Entity, Object),
-    (   object_container(Object, C), container_part(C, _)
+    (   object_location(Object, in(C)), container_part(C, _)
     ->  Container = C
     ;   Container = none
     ).
@@ -125,12 +138,9 @@ container_part(Container, Part) :-
 container_part(Part, Part) :-
     articulation(Part, _, _).
 
-articulation_believed_at(Part, open) :-
-    articulation_state(Part, State),
-    State == open.
-articulation_believed_at(Part, closed) :-
-    articulation_state(Part, State),
-    State == closed.
+articulation_believed_at(Part, Position) :-
+    part_state(Part, state, State),
+    State == Position.
 
 % ---------------------------------------------------------------------------------------
 % Hands
@@ -267,20 +277,47 @@ world_point(Furniture, [U, V], [X, Y]) :-
 % ---------------------------------------------------------------------------------------
 % Grip, lift, drop
 
+%!  grip_trajectory(+Entity, +Hand, -Approach, -Grip, -Grasp) is det.
+%
+%   The pre-grasp and grip points and the grasp (top or side) from the trajectory
+%   designator. The grip's height above the object's centre is remembered, so that the
+%   entity can be put down at the same height above a surface.
+
+:- dynamic grip_record/4.            % Object, Hand, Grasp, HeightAboveCentre
+
 grip_trajectory(Entity, Hand, Approach, Grip, Grasp) :-
     entity_object(Entity, Object),
     (   designator_solution(some(trajectory, [collision_free, gripable_at(Object), reachable_with(Hand)]), T)
-    ->  Approach = T.approach,
-        Grip = T.grip,
-        Grasp = T.grasp
+    ->  get_dict(approach, T, Approach),
+        get_dict(grip, T, Grip),
+        get_dict(grasp, T, Grasp),
+        record_grip(Object, Hand, Grasp, Grip)
     ;   throw_failure(location_unreachable, _{entity: Object, hand: Hand})
     ).
+
+record_grip(Object, Hand, Grasp, [_, _, GZ]) :-
+    object_pose(Object, [_, _, OZ|_]),
+    DZ is GZ - OZ,
+    retractall(grip_record(Object, _, _, _)),
+    assertz(grip_record(Object, Hand, Grasp, DZ)).
+
+%   grip_height(+Object, +Grasp, -Height): the grip above the object's bottom.
+grip_height(Object, _Grasp, Height) :-
+    object_height(Object, H),
+    (   grip_record(Object, _, _, DZ) -> true ; DZ = 0.0 ),
+    Height is H/2 + DZ.
+
+object_height(Object, H) :-
+    (   object_property(Object, size, [_, _, H0]) -> H = H0 ; H = 0.1 ).
 
 two_hand_grip(Entity, LeftApproach, RightApproach, LeftGrip, RightGrip) :-
     entity_object(Entity, Object),
     (   designator_solution(some(trajectory, [collision_free, gripable_at(Object), reachable_with(both)]), T)
-    ->  LeftApproach = T.left_approach, RightApproach = T.right_approach,
-        LeftGrip = T.left_grip, RightGrip = T.right_grip
+    ->  get_dict(left_approach, T, LeftApproach),
+        get_dict(right_approach, T, RightApproach),
+        get_dict(left_grip, T, LeftGrip),
+        get_dict(right_grip, T, RightGrip),
+        record_grip(Object, both, side, LeftGrip)
     ;   throw_failure(location_unreachable, _{entity: Object, hand: both})
     ).
 
@@ -297,8 +334,8 @@ two_hand_lift(_Entity, [LX, LY, LZ], [RX, RY, RZ]) :-
     robot_parameter(lift_height, H),
     LZ is LZ0 + H, RZ is RZ0 + H.
 
-held_grasp(Object, Hand, Grasp) :-
-    (   object_grasp(Object, Hand, Grasp0) -> Grasp = Grasp0 ; Grasp = top ).
+held_grasp(Object, _Hand, Grasp) :-
+    (   grip_record(Object, _, Grasp0, _) -> Grasp = Grasp0 ; Grasp = top ).
 
 drop_trajectory(Entity, Hand, [X, Y, Z], [X, Y, ZA], [X, Y, ZP], Grasp) :-
     entity_object(Entity, Object),
@@ -341,86 +378,112 @@ designator_solution_for(Location, Object, Point) :-
     designator_extend(Location, [for(Object)], Extended),
     designator_solution(Extended, Point), !.
 
-location_free(Point, Entity) :-
+%!  location_free(+Point, +Entity) is semidet.
+%
+%   No other believed object stands where Entity is to be put (a littered table).
+
+location_free([X, Y, Z], Entity) :-
     entity_object(Entity, Object),
-    spot_free(Point, Object).
+    entity_radius(Object, R),
+    \+ ( believed_object(Other),
+         Other \== Object,
+         \+ hand_holding(_, Other),
+         object_pose(Other, [OX, OY, OZ|_]),
+         abs(OZ - Z) < 0.25,
+         entity_radius(Other, RO),
+         hypot(OX - X, OY - Y, D),
+         D < R + RO
+       ).
 
 % ---------------------------------------------------------------------------------------
-% Doors and drawers
+% Doors and drawers (geometry in articulations.pl)
 
-articulation_hand(_Part, right).
+%   The robot stands beyond the free edge of a door, so the handle lies towards the
+%   arm on the hinge's side; drawers are pulled with the right hand.
+articulation_hand(Part, Hand) :-
+    (   hinge(Part, left) -> Hand = left ; Hand = right ).
 
-handle_grip(Part, _Hand, Approach, Handle, side) :-
-    handle_position(Part, Handle),
-    handle_normal(Part, [NX, NY]),
+handle_grip(Part, _Hand, [AX, AY, HZ], [HX, HY, HZ], side) :-
+    articulation_opening(Part, Opening),
+    handle_position(Part, Opening, [HX, HY, HZ]),
+    handle_normal(Part, Opening, [NX, NY]),
     robot_parameter(approach_height, A),
-    Handle = [HX, HY, HZ],
-    AX is HX + NX*A, AY is HY + NY*A,
-    Approach = [AX, AY, HZ].
+    AX is HX + NX*A,
+    AY is HY + NY*A.
 
 articulation_path(Part, Target, Via, End) :-
     articulation_waypoints(Part, Target, Points),
-    (   Points == []
-    ->  throw_failure(location_unreachable, _{part: Part})
-    ;   last(Points, End),
-        append_all_but_last(Points, Via)
-    ).
-
-append_all_but_last(Points, Via) :-
-    append(Via, [_], Points), !.
+    append(Via, [End], Points), !.
 
 door_working_pose(Part, Pose) :-
-    articulation_working_pose(Part, Pose).
+    articulation_working_pose(Part, any, Pose).
 
 % ---------------------------------------------------------------------------------------
 % Searching
 
-%!  search_steps(+Entity, -Steps) is det.
+%!  search_place(+Entity, -Place) is nondet.
 %
-%   The perceive strategy of the paper: look from where the robot is, then at the
-%   places where things of the designator's type are usually kept, then elsewhere.
+%   The perceive strategy of the paper, after looking from where the robot is: the
+%   places where things of the designator's type are usually kept, then the others.
 
-search_steps(Entity, [perceive(Entity)|Steps]) :-
+search_place(Entity, Place) :-
     designator_description(Entity, some(entity, Props)),
     (   memberchk(type(Type), Props) -> true ; Type = thing ),
     findall(P, storage_place(Type, P), Kept),
-    findall(P, (search_place(P), \+ memberchk(P, Kept)), Others),
+    findall(P, ( member(P, [table, worktop, cupboard, drawer, dishwasher]),
+                 furniture(P, _),
+                 \+ memberchk(P, Kept) ), Others),
     append(Kept, Others, Places),
-    findall(seq([achieve(place_inspected(P)), perceive(Entity)]), member(P, Places), Steps).
+    member(Place, Places).
 
-search_place(Place) :-
-    member(Place, [table, worktop, cupboard, drawer, dishwasher]),
-    furniture(Place, _).
+%!  view_pose(+Place, -Pose, -Tilt) is det.
+%
+%   Where to stand to look at a place, and the camera tilt (positive looks down):
+%   in front of furniture, or at the side of the table nearest the robot.
 
 view_pose(Place, [X, Y, Yaw], Tilt) :-
-    furniture_pose(Place, _),
-    furniture_size(Place, [D, _W, H|_]),
-    inspection_point(Place, [U, V]),
+    view_target(Place, [TX, TY, TZ]),
+    view_direction(Place, [TX, TY], A),
     robot_parameter(view_distance, Dist),
-    (   furniture(Place, table)
-    ->  world_point(Place, [0.0, -0.0], [CX, CY]),
-        robot_pose([RX, RY, _]),
-        A is atan2(RY - CY, RX - CX),
-        X is CX + cos(A)*Dist, Y is CY + sin(A)*Dist,
-        Yaw is A + pi
-    ;   U1 is D/2 + Dist - 0.3,
-        world_point(Place, [U1, V], [X, Y]),
-        furniture_pose(Place, [_, _, FYaw]),
-        Yaw is FYaw + pi,
-        _ = U
-    ),
-    Tilt is atan2(1.45 - H*0.7, Dist).
+    X is TX + cos(A)*Dist,
+    Y is TY + sin(A)*Dist,
+    Yaw is A + pi,
+    robot_parameter(camera_height, CH),
+    robot_parameter(camera_behind_centre, CB),
+    Tilt is atan2(CH - TZ, Dist + CB).
 
-inspection_point(_Place, [0.0, 0.0]).
+view_target(Place, [X, Y, Z]) :-
+    furniture(Place, drawer), !,
+    furniture_size(Place, [D|_]),
+    articulation_target(Place, open, Open),
+    U is Open + D*0.1,
+    world_point(Place, [U, 0.0], [X, Y]),
+    (   semantic_map:container_region(Place, _, Z, _) -> true ; Z = 0.7 ).
+view_target(Place, [X, Y, Z]) :-
+    world_point(Place, [0.0, 0.0], [X, Y]),
+    furniture_size(Place, [_, _, H|_]),
+    (   semantic_map:container_region(Place, _, _, _)
+    ->  aggregate_all(max(B), semantic_map:container_region(Place, _, B, _), Z)
+    ;   Z = H
+    ).
+
+view_direction(Place, [TX, TY], A) :-
+    furniture(Place, table), !,
+    (   robot_base_pose([RX, RY, _]) -> true ; RX = TX, RY is TY - 1.0 ),
+    working_side(Place, [RX, RY], [NX, NY], _),
+    A is atan2(NY, NX).
+view_direction(Place, _, Yaw) :-
+    furniture_pose(Place, [_, _, Yaw]).
 
 % ---------------------------------------------------------------------------------------
 % Table setting
 
 cover_items([plate, cup, fork, knife]).
 
-cover_steps(Persons, Steps) :-
+cover_item(Persons, Person, Type) :-
     cover_items(Items),
-    findall(achieve(cover_placed(P, T)), (member(P, Persons), member(T, Items)), Steps).
+    member(Person, Persons),
+    member(Type, Items).
 
 cover_designators(Person, Type, Entity, Location) :-
     Entity = some(entity, [type(Type), status(clean), matches(preferred_entities(Person))]),

@@ -29,7 +29,8 @@ Control structures in Body: seq/1, par/1, pursue/1, try_in_order/1,
 with_failure_handling/2, monitor/3 (Condition, FailureKind, Body), achieve/1,
 perform/2 (a basic goal of the robot interface and its parameter dict), perceive/1,
 wait_for/1, wait_for/3 (Condition, Timeout, FailureKind), whenever/2, tell/1 (a belief
-update). A new plan is a new clause of plan/2: the executive interprets it as data.
+update), and for_each(Generator, Step) and try_each(Generator, Step), a seq/1 or a
+try_in_order/1 of Step for each solution of the heuristic Generator. A new plan is a new clause of plan/2: the executive interprets it as data.
 
     ?- subgoal_of(entity_picked_up, S).
     S = enclosing_entity_opened ;
@@ -84,12 +85,39 @@ goal_plan(Goal, Plan) :-
     slot(Slots, heuristics, Heuristics),
     maplist(call_heuristic, Heuristics),
     slot(Slots, prepare, Prepare),
-    slot(Slots, subgoals, Body),
+    slot(Slots, subgoals, Body0),
+    expand_generators(Body0, Body),
     slot(Slots, cleanup, Cleanup),
     maplist(wrap_achieve, Prepare, PrepareSteps),
     maplist(wrap_achieve, Cleanup, CleanupSteps),
     append([PrepareSteps, [Body], CleanupSteps], Steps),
     Plan = with_failure_handling(seq(Steps), Goal).
+
+%   expand_generators(+Body0, -Body): for_each(Generator, Step) becomes a seq/1 and
+%   try_each(Generator, Step) a try_in_order/1 of Step for each solution of Generator
+%   (a heuristic), so that a plan states its structure for any number of steps.
+expand_generators(Body, Body) :-
+    var(Body), !.
+expand_generators(for_each(Generator, Step), seq(Steps)) :- !,
+    findall(Step, call_heuristic(Generator), Steps0),
+    maplist(expand_generators, Steps0, Steps).
+expand_generators(try_each(Generator, Step), try_in_order(Steps)) :- !,
+    findall(Step, call_heuristic(Generator), Steps0),
+    maplist(expand_generators, Steps0, Steps).
+expand_generators(Body0, Body) :-
+    compound(Body0),
+    control_children(Body0, Children0), !,
+    maplist(expand_generators, Children0, Children),
+    control_rebuild(Body0, Children, Body).
+expand_generators(Body, Body).
+
+control_rebuild(seq(_), L, seq(L)).
+control_rebuild(par(_), L, par(L)).
+control_rebuild(pursue(_), L, pursue(L)).
+control_rebuild(try_in_order(_), L, try_in_order(L)).
+control_rebuild(with_failure_handling(_, G), [B], with_failure_handling(B, G)).
+control_rebuild(monitor(C, K, _), [B], monitor(C, K, B)).
+control_rebuild(whenever(C, _), [B], whenever(C, B)).
 
 call_heuristic(Heuristic) :-
     call(heuristics:Heuristic).
@@ -196,6 +224,8 @@ control_children(try_in_order(L), L) :- is_list(L).
 control_children(with_failure_handling(B, _), [B]).
 control_children(monitor(_, _, B), [B]).
 control_children(whenever(_, B), [B]).
+control_children(for_each(_, B), [B]).
+control_children(try_each(_, B), [B]).
 
 %!  plan_check is det.
 %
@@ -269,13 +299,16 @@ check_node(Node) :-
 check_node(Node) :-
     domain_error(control_structure, Node).
 
-node_shape(seq(L), L) :- must_be(list, L).
-node_shape(par(L), L) :- must_be(list, L).
-node_shape(pursue(L), L) :- must_be(list, L).
-node_shape(try_in_order(L), L) :- must_be(list, L).
+node_shape(seq(L), C) :- node_list(L, C).
+node_shape(par(L), C) :- node_list(L, C).
+node_shape(pursue(L), C) :- node_list(L, C).
+node_shape(try_in_order(L), C) :- node_list(L, C).
 node_shape(with_failure_handling(B, _), [B]).
+
 node_shape(monitor(_, Kind, B), [B]) :- check_failure_kind(Kind).
 node_shape(whenever(_, B), [B]).
+node_shape(for_each(_, B), [B]).
+node_shape(try_each(_, B), [B]).
 node_shape(achieve(G), []) :- check_goal(G).
 node_shape(perform(Name, _), []) :-
     (   var(Name) -> true
@@ -286,6 +319,10 @@ node_shape(perceive(_), []).
 node_shape(wait_for(_), []).
 node_shape(wait_for(_, _, Kind), []) :- check_failure_kind(Kind).
 node_shape(tell(_), []).
+
+%   A list of children that a heuristic fills in at expansion is checked then.
+node_list(L, []) :- var(L), !.
+node_list(L, L) :- must_be(list, L).
 
 :- multifile prolog:error_message//1.
 

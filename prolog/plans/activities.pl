@@ -11,8 +11,8 @@
 plans:plan(set_the_table(Persons),
     plan{ level: activity,
           inputs: [persons-Persons],
-          heuristics: [cover_steps(Persons, Steps)],
-          subgoals: seq(Steps),
+          subgoals: for_each(cover_item(Persons, Person, Type),
+                             achieve(cover_placed(Person, Type))),
           description: "Set the table: a cover for each person, at the person's seat, with the things the person prefers."
         }).
 

@@ -17,8 +17,10 @@ goals prepare the world (open the cupboard) and stabilise it afterwards (close i
 plans:plan(entity_perceived(Entity),
     plan{ level: higher_level,
           inputs: [entity-Entity],
-          heuristics: [search_steps(Entity, Steps)],
-          subgoals: try_in_order(Steps),
+          subgoals: try_in_order([ perceive(Entity),
+                                   try_each(search_place(Entity, Place),
+                                            seq([ achieve(place_inspected(Place)),
+                                                  perceive(Entity) ])) ]),
           recover: [object_not_found],
           description: "Find an object that matches the designator: check the reference it has, else search the places where such things are kept."
         }).

@@ -152,6 +152,12 @@ class Perform(Task):
     def trace_data(self) -> dict[str, Any]:
         return {"params": self.params}
 
+    def end_data(self) -> dict[str, Any]:
+        if self.handle is None or not self.handle.result:
+            return {}
+        return {"result": {k: round(v, 6) if isinstance(v, float) else v
+                           for k, v in self.handle.result.items()}}
+
     def on_start(self, ctx: Context) -> None:
         try:
             self.handle = self.interpreter.robot.start(self.goal, self.params)

@@ -105,6 +105,7 @@ class Task:
         data: dict[str, Any] = {"status": status.value}
         if self.failure is not None and status is TaskStatus.FAILED:
             data["failure"] = self.failure.to_dict()
+        data.update(self.end_data())
         ctx.trace.emit("end", self.id, ctx.time, **data)
 
     def child(self, ctx: Context, spec: Any) -> Task:
@@ -114,6 +115,9 @@ class Task:
 
     # -- hooks --------------------------------------------------------------------------
     def trace_data(self) -> dict[str, Any]:
+        return {}
+
+    def end_data(self) -> dict[str, Any]:
         return {}
 
     def on_start(self, ctx: Context) -> None:

@@ -71,7 +71,7 @@ class GoalHandle:
             self.status, self.ended, self.failure = GoalStatus.FAILED, time, failure
 
     def cancel(self) -> None:
-        """Ask the controller to stop; the goal fails at the next tick with detail cancelled."""
+        """Stop the goal where it is; at the next tick it ends as succeeded with result cancelled=True."""
         self.cancelled = True
 
     def __repr__(self) -> str:

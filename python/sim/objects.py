@@ -7,7 +7,6 @@ including the container state the processes update.
 """
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field
 
 import pybullet as p
@@ -91,15 +90,3 @@ def build_objects(world: WorldSpec, kitchen: Kitchen, builder: BodyBuilder) -> d
         objects[spec.name] = SimObject(spec.name, kind, body, spec.colour, spec.status, dict(kind.content),
                                        world.processes["ambient_c"])
     return objects
-
-
-def object_pose(client: int, body: int) -> tuple[tuple[float, float, float], tuple[float, float, float, float]]:
-    """Position and orientation of an object's body frame."""
-    position, orientation = p.getBasePositionAndOrientation(body, physicsClientId=client)
-    return position, orientation  # type: ignore[return-value]
-
-
-def tilt_of(orientation: tuple[float, float, float, float], client: int) -> float:
-    """The angle between an object's up axis and the world's up axis."""
-    matrix = p.getMatrixFromQuaternion(orientation, physicsClientId=client)
-    return math.acos(max(-1.0, min(1.0, matrix[8])))

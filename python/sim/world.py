@@ -260,7 +260,12 @@ def load_world(path: str | Path, catalogue: str | Path | None = None) -> WorldSp
         if spec.name in seen:
             raise check.fail(f"'{spec.name}'", "name used twice")
         seen.add(spec.name)
-    model = path.parent / check.text(robot, "model", "robot")
+    model_name = check.text(robot, "model", "robot")
+    model = path.parent / model_name
+    if not model.exists():
+        model = MODELS / model_name
+    if not model.exists():
+        raise check.fail("robot", f"model '{model_name}' not found next to the file or in {MODELS}")
     processes = dict(PROCESS_DEFAULTS)
     for key, value in data.get("processes", {}).items():
         if key not in PROCESS_DEFAULTS:

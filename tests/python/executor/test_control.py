@@ -41,6 +41,8 @@ def make(spec: Any, parent: Task | None) -> Task:
         return spec
     if spec.get("op") == "seq":
         return Seq(spec["children"], parent)
+    if spec.get("op") == "handled":
+        return WithFailureHandling(spec["body"], retry_up_to(spec["budget"]), parent)
     return Steps(spec, parent)
 
 
@@ -147,14 +149,15 @@ def test_return_swallows_the_failure():
 
 
 def test_unhandled_failure_propagates_to_the_parent_plan():
-    inner = WithFailureHandling({"name": "lift", "n": 1, "fail": "entity_lost"}, retry_up_to(0))
-    outer = WithFailureHandling(Seq([inner]), retry_up_to(1))
+    inner = {"op": "handled", "budget": 0, "body": {"name": "lift", "n": 1, "fail": "entity_lost"}}
+    outer = WithFailureHandling({"op": "seq", "children": [inner]}, retry_up_to(1))
     status, ctx = run(outer)
-    assert status is TaskStatus.SUCCEEDED or status is TaskStatus.FAILED
-    recovers = list(ctx.trace.of_kind("recover"))
-    assert recovers[0].task != recovers[1].task
-    assert recovers[0].data["decision"] == "propagate"
-    assert recovers[1].data["decision"] == "retry"
+    assert status is TaskStatus.FAILED and outer.failure.kind == "entity_lost"
+    assert Steps.runs["lift"] == 2
+    decisions = [(e.task, e.data["decision"]) for e in ctx.trace.of_kind("recover")]
+    inner_ids = {t for t, d in decisions if d == "propagate"}
+    assert [d for _, d in decisions] == ["propagate", "retry", "propagate", "propagate"]
+    assert len(inner_ids) == 3 and outer.id in inner_ids
 
 
 def test_monitor_raises_its_failure_into_the_task_it_watches():

@@ -1,0 +1,138 @@
+:- module(articulations,
+          [ handle_position/3,            % +Part, +Opening, -[X, Y, Z]
+            handle_normal/3,              % +Part, +Opening, -[NX, NY]
+            articulation_waypoints/3,     % +Part, +Target, -Points
+            articulation_working_pose/3,  % +Part, +Target, -[X, Y, Yaw]
+            articulation_target/3,        % +Part, +Target, -Opening
+            articulation_opening/2        % +Part, -Opening
+          ]).
+:- use_module(library(lists), [numlist/3]).
+:- use_module(library(apply), [maplist/3]).
+:- use_module(semantic_map, [furniture/2, furniture_pose/2, furniture_size/2, hinge/2,
+                             door_of/2, articulation/3, furniture_world/5]).
+:- use_module(beliefs, [part_state/3]).
+
+/** <module> Geometry of doors and drawers: handles, paths, where to stand
+
+A door of a cupboard turns about a vertical hinge at one front edge; its handle is a
+vertical bar near the other edge, 1.0 m above the floor. A drawer slides out of the
+front of the worktop; its handle is in the middle of its front. Openings are angles
+(rad) for doors and distances (m) for drawers; `open` and `closed` are targets.
+
+    ?- articulation_waypoints(cupboard_door, open, Points).
+*/
+
+handle_height(1.0).
+handle_standoff(0.07).          % door thickness and handle posts
+handle_inset(0.06).             % handle from the door's free edge
+door_open_angle(1.45).
+drawer_open_distance(0.30).
+path_step_angle(0.2).
+path_step_distance(0.05).
+
+%!  articulation_target(+Part, +Target, -Opening) is det.
+%
+%   The opening (angle or distance) that Target (open, closed) means for Part.
+
+articulation_target(Part, open, Opening) :-
+    (   articulation(Part, revolute, _) -> door_open_angle(Opening)
+    ;   drawer_open_distance(Opening)
+    ).
+articulation_target(_, closed, 0.0).
+
+%!  articulation_opening(+Part, -Opening) is det.
+%
+%   The believed opening of Part, from its last percept (closed when never seen).
+
+articulation_opening(Part, Opening) :-
+    (   articulation(Part, revolute, _), part_state(Part, angle, A), number(A)
+    ->  Opening = A
+    ;   part_state(Part, opening, D), number(D)
+    ->  Opening = D
+    ;   Opening = 0.0
+    ).
+
+%   door_geometry(+Door, -Container, -Sign, -HingeU, -HingeV, -Radius)
+door_geometry(Door, Container, Sign, HU, HV, Radius) :-
+    door_of(Door, Container),
+    hinge(Door, Side),
+    memberchk(Side, [left, right]),
+    furniture_size(Container, [D, W|_]),
+    (   Side == right -> Sign = 1.0 ; Sign = -1.0 ),
+    handle_inset(Inset),
+    HU is D/2,
+    HV is Sign*W/2,
+    Radius is W - Inset.
+
+%!  handle_position(+Part, +Opening, -Position) is det.
+%
+%   Where the handle of Part is when Part is opened by Opening.
+
+handle_position(Part, Opening, [X, Y, Z]) :-
+    handle_height(Z0),
+    (   door_geometry(Part, Container, Sign, HU, HV, R)
+    ->  handle_standoff(A),
+        U is HU + A*cos(Opening) + R*sin(Opening),
+        V is HV + Sign*(A*sin(Opening) - R*cos(Opening)),
+        furniture_world(Container, U, V, X, Y),
+        Z = Z0
+    ;   drawer_handle(Part, Opening, X, Y, Z)
+    ).
+
+drawer_handle(Drawer, Opening, X, Y, Z) :-
+    furniture(Drawer, drawer),
+    furniture_size(Drawer, [D|_]),
+    handle_standoff(A),
+    U is D/2 + A + Opening,
+    furniture_world(Drawer, U, 0.0, X, Y),
+    drawer_height(Drawer, Z).
+
+drawer_height(Drawer, Z) :-
+    (   semantic_map:furniture_height(Drawer, Z0) -> Z = Z0 ; Z = 0.72 ).
+
+%!  handle_normal(+Part, +Opening, -Normal) is det.
+%
+%   The outward normal of the face that carries the handle, in the floor plane.
+
+handle_normal(Part, Opening, [NX, NY]) :-
+    (   door_geometry(Part, Container, Sign, _, _, _)
+    ->  furniture_pose(Container, [_, _, Yaw])
+    ;   furniture_pose(Part, [_, _, Yaw]), Sign = 0.0
+    ),
+    A is Yaw + Sign*Opening,
+    NX is cos(A),
+    NY is sin(A).
+
+%!  articulation_waypoints(+Part, +Target, -Points) is det.
+%
+%   The handle's positions from the believed opening to the Target opening, in steps
+%   small enough for the hand to follow the hinge's arc or the drawer's slide.
+
+articulation_waypoints(Part, Target, Points) :-
+    articulation_opening(Part, From),
+    articulation_target(Part, Target, To),
+    (   articulation(Part, revolute, _) -> path_step_angle(Step) ; path_step_distance(Step) ),
+    N is max(1, ceiling(abs(To - From)/Step)),
+    numlist(1, N, Is),
+    maplist([I, P]>>( O is From + (To - From)*I/N, handle_position(Part, O, P) ), Is, Points).
+
+%!  articulation_working_pose(+Part, +Target, -Pose) is det.
+%
+%   Where to stand to move Part to Target: outside the swing of a door, on the side of
+%   its handle, or in front of a drawer with room for it to slide out.
+
+articulation_working_pose(Part, _Target, [X, Y, Yaw]) :-
+    door_geometry(Part, Container, Sign, HU, HV, R), !,
+    furniture_pose(Container, [_, _, FYaw]),
+    U is HU + 0.55,
+    V is HV - Sign*(R + 0.15),
+    furniture_world(Container, U, V, X, Y),
+    Yaw is FYaw + pi.
+articulation_working_pose(Part, _Target, [X, Y, Yaw]) :-
+    furniture(Part, drawer),
+    furniture_size(Part, [D|_]),
+    furniture_pose(Part, [_, _, FYaw]),
+    drawer_open_distance(Open),
+    U is D/2 + Open + 0.45,
+    furniture_world(Part, U, -0.22, X, Y),
+    Yaw is FYaw + pi.

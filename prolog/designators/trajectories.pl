@@ -1,0 +1,223 @@
+:- module(trajectories,
+          [ trajectory_solution/2,      % +Properties, -Trajectory
+            approach_direction/2        % +Object, -[DX, DY]
+          ]).
+:- use_module(library(error), [domain_error/2]).
+:- use_module(library(lists), [member/2, append/3]).
+:- use_module(library(apply), [maplist/3]).
+:- use_module('../ontology', [object_property/3]).
+:- use_module('../semantic_map', [furniture_pose/2]).
+:- use_module('../beliefs', [object_pose/2, object_location/2, robot_base_pose/1,
+                             must_be_object/1]).
+:- use_module('../geometry', [geometric_property/2]).
+:- use_module(entities, [entity_argument/2]).
+:- use_module(hands, [hand_solution/2, hands_needed/2]).
+
+/** <module> Trajectory designators: how to move a hand to grip an object
+
+Properties: `gripable_at(E)` (required: the object to grip), `reachable_with(H)` (a hand
+name, or a hand designator; by default the free hands that can grip E), `grasp(G)` (top
+or side; by default the class's grasp_approaches, preferred first), `collision_free`
+(ask the geometry oracle about the hand's path).
+
+A solution is a dict computed from the object's believed pose and its class size:
+
+    _{object: cup_1, hand: right, grasp: side,
+      via: [[X,Y,Z]], approach: [X,Y,Z], grip: [X,Y,Z], lift: [X,Y,Z],
+      checked: true}
+
+`via` are the points before the pre-grasp point `approach` (10 cm from the grip point,
+along the approach), `grip` where the hand closes, `lift` 10 cm above it.  For a
+two-handed object `hand` is `both`, the same keys prefixed `left_` and `right_` give
+each arm's points (gripping opposite sides), and the unprefixed ones the object's
+centre.  Every point of every arm is checked for reachability (and each arm's path for
+collisions when asked) through the geometry oracle: a `false` rejects the solution, an
+`unknown` keeps it with `checked: false`.  Side grasps approach along the line from the
+robot's base to the object (or, with no base pose, into the front of the furniture the
+object is in or on).
+
+    ?- trajectory_solution([gripable_at(cup_1)], T), T.grasp == side.
+*/
+
+approach_far(0.20).
+approach_near(0.10).
+lift_height(0.10).
+
+%!  trajectory_solution(+Properties, -Trajectory) is nondet.
+%
+%   Trajectory (a dict, see the module comment) grips the object of `gripable_at/1`.
+%
+%   @error domain_error(trajectory_designator, Properties) without gripable_at/1.
+%   @error as entity_argument/2 for the entities named.
+
+trajectory_solution(Props, Trajectory) :-
+    (   memberchk(gripable_at(E), Props)
+    ->  entity_argument(E, Object),
+        must_be_object(Object)
+    ;   domain_error(trajectory_designator, Props)
+    ),
+    hands(Props, Object, Hands),
+    grasps(Props, Object, Grasps),
+    member(Hand, Hands),
+    member(Grasp, Grasps),
+    trajectory(Object, Hand, Grasp, Trajectory0, Arms),
+    checked(Props, Grasp, Arms, Checked),
+    put_dict(checked, Trajectory0, Checked, Trajectory).
+
+hands(Props, Object, Hands) :-
+    hands_needed(Object, Needed),
+    (   memberchk(reachable_with(H), Props)
+    ->  (   atom(H),
+            memberchk(H, [left, right, both])
+        ->  Hands0 = [H]
+        ;   findall(S, designators:designator_solution(H, S), Hands0)
+        )
+    ;   findall(S, hand_solution([hand_free, gripable_with(Object)], S), Hands0)
+    ),
+    (   Needed == both
+    ->  include_eq(Hands0, both, Hands)
+    ;   Needed == one
+    ->  exclude_eq(Hands0, both, Hands)
+    ;   Hands = []
+    ).
+
+include_eq(List, X, Result) :-
+    (   memberchk(X, List) -> Result = [X] ; Result = [] ).
+exclude_eq(List, X, Result) :-
+    findall(Y, ( member(Y, List), Y \== X ), Result).
+
+grasps(Props, Object, Grasps) :-
+    (   memberchk(grasp(G), Props)
+    ->  Grasps = [G]
+    ;   object_property(Object, grasp_approaches, Grasps)
+    ->  true
+    ;   Grasps = [side, top]
+    ).
+
+trajectory(Object, Hand, Grasp, Trajectory, Arms) :-
+    object_pose(Object, [X, Y, Z, _]),
+    (   object_property(Object, size, [SX, SY, SZ])
+    ->  true
+    ;   SX = 0.08, SY = 0.08, SZ = 0.1
+    ),
+    Radius is max(SX, SY) / 2,
+    approach_direction(Object, [DX, DY]),
+    (   Hand == both
+    ->  LX is -DY, LY is DX,                 % left of the approach direction
+        arm_points(side_of([X, Y, Z], [LX, LY], Radius), Grasp, SZ, Left),
+        NLX is -LX, NLY is -LY,
+        arm_points(side_of([X, Y, Z], [NLX, NLY], Radius), Grasp, SZ, Right),
+        Arms = [left-Left, right-Right],
+        arm_points(centre([X, Y, Z], [DX, DY], Radius), Grasp, SZ, Top0),
+        prefixed(left, Left, LeftKeys),
+        prefixed(right, Right, RightKeys),
+        Top = Top0.put(LeftKeys).put(RightKeys)
+    ;   object_property(Object, grasp, GraspType),
+        arm_points(one([X, Y, Z], [DX, DY], Radius, GraspType), Grasp, SZ, Top),
+        Arms = [Hand-Top]
+    ),
+    Trajectory = Top.put(_{object: Object, hand: Hand, grasp: Grasp}).
+
+prefixed(Prefix, Points, Dict) :-
+    dict_pairs(Points, _, Pairs0),
+    findall(K-V,
+            ( member(K0-V, Pairs0),
+              atomic_list_concat([Prefix, K0], '_', K)
+            ),
+            Pairs),
+    dict_pairs(Dict, _, Pairs).
+
+% arm_points(+Where, +Grasp, +Height, -Points)
+arm_points(one(C, D, Radius, GraspType), top, Height, Points) :-
+    (   GraspType == pinch,
+        Radius > 0.05
+    ->  Rim is Radius - 0.02,                % pinch a wide flat thing at its near rim
+        along(C, D, -Rim, C1)
+    ;   C1 = C
+    ),
+    top_points(C1, Height, Points).
+arm_points(one(C, D, _, _), side, _, Points) :-
+    side_points(C, D, Points).
+arm_points(centre(C, _, _), top, Height, Points) :-
+    top_points(C, Height, Points).
+arm_points(centre(C, D, _), side, _, Points) :-
+    side_points(C, D, Points).
+arm_points(side_of(C, L, Radius), top, Height, Points) :-
+    along(C, L, Radius, G),
+    top_points(G, Height, Points).
+arm_points(side_of(C, [LX, LY], Radius), side, _, Points) :-
+    along(C, [LX, LY], Radius, G),
+    NLX is -LX, NLY is -LY,                  % approach from outside, moving inwards
+    side_points(G, [NLX, NLY], Points).
+
+top_points([X, Y, Z], Height, _{via: [Far], approach: Near, grip: Grip, lift: Lift}) :-
+    approach_far(F),
+    approach_near(N),
+    lift_height(L),
+    GZ is Z + Height/2,
+    point([X, Y, GZ], Grip),
+    FZ is GZ + F, point([X, Y, FZ], Far),
+    NZ is GZ + N, point([X, Y, NZ], Near),
+    LZ is GZ + L, point([X, Y, LZ], Lift).
+
+side_points(C, D, _{via: [Far], approach: Near, grip: Grip, lift: Lift}) :-
+    approach_far(F),
+    approach_near(N),
+    lift_height(L),
+    point(C, Grip),
+    MF is -F, along(C, D, MF, Far0), point(Far0, Far),
+    MN is -N, along(C, D, MN, Near0), point(Near0, Near),
+    C = [X, Y, Z],
+    LZ is Z + L,
+    point([X, Y, LZ], Lift).
+
+along([X, Y, Z], [DX, DY], Distance, [X1, Y1, Z]) :-
+    X1 is X + DX*Distance,
+    Y1 is Y + DY*Distance.
+
+point(P0, P) :-
+    maplist([V0, V]>>(V is round(V0*10000)/10000), P0, P).
+
+%!  approach_direction(+Object, -Direction) is det.
+%
+%   Direction `[DX, DY]` (a unit vector) in which a hand moves towards Object: from the
+%   robot's base to it, else into the front of the furniture it is on or in, else +x.
+
+approach_direction(Object, [DX, DY]) :-
+    object_pose(Object, [X, Y, _, _]),
+    (   robot_base_pose([BX, BY, _]),
+        L is sqrt((X-BX)**2 + (Y-BY)**2),
+        L > 1.0e-6
+    ->  DX is (X-BX)/L,
+        DY is (Y-BY)/L
+    ;   object_location(Object, Place),
+        Place =.. [_, F],
+        furniture_pose(F, [_, _, Yaw])
+    ->  DX is -cos(Yaw),
+        DY is -sin(Yaw)
+    ;   DX = 1.0,
+        DY = 0.0
+    ).
+:- det(approach_direction/2).
+
+% Ask the oracle about every arm's points (and path, with collision_free): a false
+% rejects the trajectory, an unknown leaves it unchecked.
+checked(Props, Grasp, Arms, Checked) :-
+    findall(Answer,
+            ( member(Arm-Points, Arms),
+              arm_answer(Props, Arm, Grasp, Points, Answer)
+            ),
+            Answers),
+    \+ memberchk(false, Answers),
+    (   memberchk(unknown, Answers)
+    ->  Checked = false
+    ;   Checked = true
+    ).
+
+arm_answer(Props, Arm, Grasp, Points, Answer) :-
+    append(Points.via, [Points.approach, Points.grip, Points.lift], Path),
+    (   member(P, Path),
+        geometric_property(reachable(Arm, P, Grasp), Answer)
+    ;   memberchk(collision_free, Props),
+        geometric_property(collision_free(Arm, Path), Answer)
+    ).

@@ -1,0 +1,28 @@
+/*  chores knowledge base: load everything, with the default kitchen's semantic map.
+
+    swipl prolog/kb.pl
+
+    ?- designator_solution(some(entity, [can(flat_surface)]), S).
+    S = table ;
+    S = worktop ;
+    ...
+
+    Worked queries: docs/kb.md.
+*/
+
+:- use_module(ontology).
+:- use_module(semantic_map).
+:- use_module(beliefs).
+:- use_module(geometry).
+:- use_module(designators).
+:- use_module(kb_messages).
+:- use_module(plans).
+
+%!  kb_reset is det.
+%
+%   Forget the beliefs and the designators of an earlier run; the semantic map and the
+%   geometry oracle stay.
+
+kb_reset :-
+    beliefs_reset,
+    designators_reset.

@@ -1,0 +1,190 @@
+"""Base goals: turning to an angle and navigating along a planned, collision-free path.
+
+The base is kinematic: each physics step it is moved along the path under velocity and
+acceleration limits (PyBullet carries the arms and, through the grasp constraints, what
+the hands hold). It never passes through furniture, because the path comes from the
+floor-plan planner and every few steps the robot's contacts are checked: a body in the
+way triggers one replan around it, and navigation_blocked if there is none.
+"""
+from __future__ import annotations
+
+import math
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+import pybullet as p
+
+from .goals import GoalError
+from .navigation import angle_diff
+
+if TYPE_CHECKING:
+    from .robot import Robot
+
+ACCELERATION = 0.8
+ANGULAR_ACCELERATION = 2.0
+CHECK_EVERY = 6
+
+
+def _profile(distance: float, limit: float, accel: float) -> float:
+    """The largest speed from which the base can still stop within `distance`."""
+    return min(limit, math.sqrt(2.0 * accel * max(distance, 0.0)))
+
+
+class BaseController:
+    """Common state: the robot, the step counter for contact checks, the current speeds."""
+
+    def __init__(self, robot: Robot) -> None:
+        self.robot = robot
+        self.steps = 0
+
+    def blocked_by(self) -> tuple[int | None, bool]:
+        """A body the robot runs into: (body, hit by an arm rather than the base).
+
+        Anything but the floor and what the hands hold counts: an arm sweeping into a
+        cup stops the base as surely as one sweeping into a cupboard.
+        """
+        robot = self.robot
+        for c in p.getContactPoints(bodyA=robot.model.body, physicsClientId=robot.client):
+            body, link, depth = c[2], c[3], c[8]
+            if body in (robot.model.body, robot.floor) or body in robot.hands_held() or depth > -0.004:
+                continue
+            return body, link != -1
+        return None, False
+
+
+class BaseTurn(BaseController):
+    """Turn on the spot to an absolute yaw."""
+
+    def __init__(self, robot: Robot, params: dict[str, Any]) -> None:
+        super().__init__(robot)
+        self.target = float(params["angle"])
+        self.limit = float(params.get("max_vel", 1.0))
+        self.omega = 0.0
+        self.swept = 0.0
+
+    def tick(self, dt: float) -> bool:
+        robot = self.robot
+        x, y, yaw = robot.base_pose()
+        error = angle_diff(self.target, yaw)
+        if abs(error) < 0.005 and abs(self.omega) < 0.05:
+            robot.set_base(x, y, self.target, (0.0, 0.0, 0.0))
+            return True
+        want = math.copysign(_profile(abs(error), self.limit, ANGULAR_ACCELERATION), error)
+        step = ANGULAR_ACCELERATION * dt
+        self.omega = min(max(want, self.omega - step), self.omega + step)
+        if abs(self.omega * dt) > abs(error):
+            self.omega = error / dt
+        self.swept += abs(self.omega * dt)
+        robot.set_base(x, y, yaw + self.omega * dt, (0.0, 0.0, self.omega))
+        self.steps += 1
+        if self.steps % CHECK_EVERY == 0:
+            body, _ = self.blocked_by()
+            if body is not None:
+                robot.set_base(x, y, yaw, (0.0, 0.0, 0.0))
+                raise GoalError("navigation_blocked", reason="an arm or the base hits something while turning",
+                                body=robot.body_name(body))
+        return False
+
+    def result(self) -> dict[str, Any]:
+        return {"angle": self.swept}
+
+
+class BaseNavigate(BaseController):
+    """Drive through optional waypoints to (x, y), then turn to yaw if given."""
+
+    def __init__(self, robot: Robot, params: dict[str, Any]) -> None:
+        super().__init__(robot)
+        self.goal = (float(params["x"]), float(params["y"]))
+        self.yaw = float(params["yaw"]) if params.get("yaw") is not None else None
+        self.limit = float(params.get("max_vel", 0.5))
+        self.end_vel = min(float(params.get("end_vel", 0.0)), self.limit)
+        self.waypoints = [tuple(map(float, w[:2])) for w in params.get("waypoints", []) or []]
+        self.speed = 0.0
+        self.omega = 0.0
+        self.travelled = 0.0
+        self.replanned = False
+        self.finished = False
+        self.path = self._plan(set())
+
+    def _plan(self, extra: set[int]) -> list[tuple[float, float]]:
+        robot = self.robot
+        grid = robot.floor_grid(extra)
+        if not grid.free(*self.goal):
+            raise GoalError("location_unreachable", reason="the goal pose is inside furniture or an obstacle",
+                            x=self.goal[0], y=self.goal[1])
+        x, y, _ = robot.base_pose()
+        path: list[tuple[float, float]] = [(x, y)]
+        for target in [*self.waypoints, self.goal]:
+            leg = grid.plan(path[-1], target)
+            if leg is None:
+                raise GoalError("navigation_blocked", reason="no collision-free path", x=target[0], y=target[1])
+            path += leg[1:]
+        return path
+
+    def _remaining(self, x: float, y: float) -> float:
+        points = [(x, y), *self.path[1:]]
+        return sum(math.dist(a, b) for a, b in zip(points, points[1:]))
+
+    def tick(self, dt: float) -> bool:
+        robot = self.robot
+        x, y, yaw = robot.base_pose()
+        while len(self.path) > 1 and math.dist((x, y), self.path[1]) < 1e-4:
+            self.path.pop(0)
+        remaining = self._remaining(x, y)
+        want = _profile(remaining, self.limit, ACCELERATION)
+        self.speed = min(self.speed + ACCELERATION * dt, want)
+        step = min(self.speed * dt, remaining)
+        nx, ny = x, y
+        heading = np.zeros(2)
+        while step > 1e-9 and len(self.path) > 1:
+            target = np.array(self.path[1])
+            delta = target - np.array((nx, ny))
+            dist = float(np.linalg.norm(delta))
+            heading = delta / max(dist, 1e-9)
+            if dist <= step:
+                nx, ny = float(target[0]), float(target[1])
+                step -= dist
+                self.path.pop(0)
+            else:
+                nx, ny = nx + heading[0] * step, ny + heading[1] * step
+                step = 0.0
+        nyaw = yaw
+        if self.yaw is not None:
+            error = angle_diff(self.yaw, yaw)
+            w_want = math.copysign(_profile(abs(error), 1.0, ANGULAR_ACCELERATION), error)
+            w_step = ANGULAR_ACCELERATION * dt
+            self.omega = min(max(w_want, self.omega - w_step), self.omega + w_step)
+            if abs(self.omega * dt) > abs(error):
+                self.omega = error / dt
+            nyaw = yaw + self.omega * dt
+        self.travelled += math.dist((x, y), (nx, ny))
+        velocity = (heading[0] * self.speed, heading[1] * self.speed, self.omega)
+        robot.set_base(nx, ny, nyaw, velocity)
+        self.steps += 1
+        if self.steps % CHECK_EVERY == 0:
+            self._check_contacts(x, y, yaw)
+        remaining = self._remaining(nx, ny)
+        yaw_done = self.yaw is None or abs(angle_diff(self.yaw, nyaw)) < 0.01
+        if remaining < 1e-4 and yaw_done:
+            robot.set_base(nx, ny, self.yaw if self.yaw is not None else nyaw, (0.0, 0.0, 0.0))
+            return True
+        if not self.finished and yaw_done and self.end_vel > 0 and self.speed <= self.end_vel + 1e-6 \
+                and remaining <= self.end_vel ** 2 / (2 * ACCELERATION) + 1e-3:
+            self.finished = True
+        return False
+
+    def _check_contacts(self, x: float, y: float, yaw: float) -> None:
+        body, arm_contact = self.blocked_by()
+        if body is None:
+            return
+        robot = self.robot
+        robot.set_base(x, y, yaw, (0.0, 0.0, 0.0))
+        self.speed = 0.0
+        if arm_contact or self.replanned:
+            raise GoalError("navigation_blocked", reason="the robot runs into something",
+                            body=robot.body_name(body))
+        self.replanned = True
+        self.path = self._plan({body})
+
+    def result(self) -> dict[str, Any]:
+        return {"distance": self.travelled}

@@ -1,0 +1,247 @@
+"""Arm, gripper, camera and drying goals: each a controller ticked once a physics step.
+
+A controller's `tick(dt)` returns True when its goal is achieved and raises GoalError to
+end it with a failure; `result()` gives the result dict. Targets are checked when the goal
+starts (IK, joint limits, planning), so an unreachable target fails at once instead of
+moving the arm somewhere else.
+"""
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from .arm import IDLE, ArmMotion, drive_arm, grasp_orientation
+from .goals import GoalError
+
+if TYPE_CHECKING:
+    from .robot import Robot
+
+SETTLE_TOLERANCE = 0.03
+STUCK_S = 0.6
+
+
+def _limits_ok(lower: tuple[float, ...], upper: tuple[float, ...], angles: list[float]) -> bool:
+    return all(lo - 1e-6 <= q <= hi + 1e-6 for q, lo, hi in zip(angles, lower, upper))
+
+
+class ArmGoal:
+    """Move one arm through joint-space waypoints (from angles, a pose via IK, or a plan)."""
+
+    def __init__(self, robot: Robot, arm: str, waypoints: list[np.ndarray], max_vel: float, planned: bool) -> None:
+        self.robot, self.arm = robot, arm
+        self.motion = ArmMotion(arm, waypoints, max_vel)
+        self.planned = planned
+        self.moved = float(sum(np.max(np.abs(b - a)) for a, b in zip(waypoints, waypoints[1:])))
+
+    @classmethod
+    def joints(cls, robot: Robot, params: dict[str, Any]) -> ArmGoal:
+        arm = robot.arm_param(params)
+        angles = params.get("angles")
+        if angles == "idle":
+            angles = list(IDLE)
+        idx = robot.model.arms[arm]
+        if not isinstance(angles, (list, tuple)) or len(angles) != len(idx.joints):
+            raise GoalError("location_unreachable", reason=f"angles must be 'idle' or {len(idx.joints)} numbers")
+        angles = [float(a) for a in angles]
+        if not _limits_ok(idx.lower, idx.upper, angles):
+            raise GoalError("location_unreachable", reason="angles outside the joint limits", angles=angles)
+        current = np.array(robot.model.joint_positions(idx.joints))
+        return cls(robot, arm, [current, np.array(angles)], float(params.get("max_vel", 1.0)), False)
+
+    @classmethod
+    def wrist(cls, robot: Robot, params: dict[str, Any]) -> ArmGoal:
+        arm = robot.arm_param(params)
+        idx = robot.model.arms[arm]
+        current = np.array(robot.model.joint_positions(idx.joints))
+        target = current.copy()
+        target[-1] = float(params["angle"])
+        if not idx.lower[-1] <= target[-1] <= idx.upper[-1]:
+            raise GoalError("location_unreachable", reason="wrist angle outside its limits", angle=target[-1])
+        return cls(robot, arm, [current, target], float(params.get("max_vel", 1.5)), False)
+
+    @classmethod
+    def pose(cls, robot: Robot, params: dict[str, Any]) -> ArmGoal:
+        arm = robot.arm_param(params)
+        position = [float(v) for v in params["position"]]
+        grasp = str(params.get("grasp", "top"))
+        _, _, base_yaw = robot.base_pose()
+        yaw = float(params["yaw"]) if params.get("yaw") is not None else base_yaw
+        planned = bool(params.get("planned", not params.get("via")))
+        if planned and params.get("via"):
+            raise GoalError("location_unreachable", reason="via points need planned: false")
+        kin = robot.kinematics
+        idx = robot.model.arms[arm]
+        current = np.array(robot.model.joint_positions(idx.joints))
+        waypoints = [current]
+        seed = tuple(current)
+        here = list(robot.model.grasp_pose(arm).position)
+        for via in [*(params.get("via") or []), [*position, yaw]]:
+            via_yaw = float(via[3]) if len(via) > 3 else yaw
+            point = [float(v) for v in via[:3]]
+            if planned:
+                break
+            leg = kin.cartesian(arm, here, point, grasp_orientation(grasp, via_yaw), seed)
+            if leg is None:
+                raise GoalError("location_unreachable", reason="the straight path leaves the arm's reach",
+                                point=point)
+            waypoints += leg
+            seed, here = tuple(leg[-1]), point
+        if planned:
+            q = kin.solve(arm, position, grasp_orientation(grasp, yaw))
+            if q is None:
+                raise GoalError("location_unreachable", reason="no collision-free IK solution", position=position,
+                                grasp=grasp)
+            path = kin.plan(arm, q)
+            if path is None:
+                raise GoalError("location_unreachable", reason="no collision-free arm path", position=position)
+            waypoints = path
+        return cls(robot, arm, waypoints, float(params.get("max_vel", 1.0)), planned)
+
+    def tick(self, dt: float) -> bool:
+        robot = self.robot
+        target, last = self.motion.target(dt)
+        drive_arm(robot.model, self.arm, target)
+        actual = np.array(robot.model.joint_positions(robot.model.arms[self.arm].joints))
+        error = float(np.max(np.abs(actual - target)))
+        self.motion.lag = self.motion.lag + dt if error > 0.15 else 0.0
+        if self.motion.lag > STUCK_S:
+            grasp = robot.hands.grasps.get(self.arm)
+            if grasp is not None and grasp.articulated:
+                raise GoalError("container_stuck", reason="the door or drawer does not follow the hand",
+                                part=robot.body_name(grasp.body))
+            raise GoalError("location_unreachable", reason="the arm is blocked", lag=error)
+        if last:
+            self.motion.settle += dt
+            if error < SETTLE_TOLERANCE:
+                return True
+            if self.motion.settle > 1.5:
+                raise GoalError("location_unreachable", reason="the arm does not settle at the target", error=error)
+        return False
+
+    def result(self) -> dict[str, Any]:
+        return {"angle": self.moved, "planned": self.planned,
+                "joints": list(self.robot.model.joint_positions(self.robot.model.arms[self.arm].joints))}
+
+
+class ArmsGoal:
+    """Both arms together: succeeds when both do, fails when either fails."""
+
+    def __init__(self, robot: Robot, params: dict[str, Any]) -> None:
+        self.goals = {}
+        for arm in ("left", "right"):
+            sub = dict(params[arm])
+            sub["arm"] = arm
+            self.goals[arm] = ArmGoal.pose(robot, sub)
+        self.done = {arm: False for arm in self.goals}
+
+    def tick(self, dt: float) -> bool:
+        for arm, goal in self.goals.items():
+            if not self.done[arm]:
+                self.done[arm] = goal.tick(dt)
+        return all(self.done.values())
+
+    def result(self) -> dict[str, Any]:
+        return {arm: goal.result() for arm, goal in self.goals.items()}
+
+
+class GripperGoal:
+    """Move the fingers to an opening; end there or when they stall on contact."""
+
+    def __init__(self, robot: Robot, params: dict[str, Any]) -> None:
+        self.robot = robot
+        self.hand = robot.arm_param(params, key="hand")
+        self.target = float(params["position"])
+        if not 0.0 <= self.target <= 0.12:
+            raise GoalError("grip_failure", reason="finger opening outside 0..0.12 m", position=self.target)
+        self.velocity = float(params.get("velocity", 0.05))
+        self.end_velocity = float(params.get("end_velocity", self.velocity))
+        start = robot.hands.opening(self.hand)
+        self.closing = self.target < start - 1e-3
+        self.elapsed = 0.0
+        self.timeout = 2.0 + abs(self.target - start) / max(self.velocity, 1e-3)
+        self.stalled = 0.0
+        self.holding: str | None = None
+        if not self.closing:
+            robot.release(self.hand)
+
+    def tick(self, dt: float) -> bool:
+        robot, hands = self.robot, self.robot.hands
+        self.elapsed += dt
+        opening = hands.opening(self.hand)
+        speed = self.end_velocity if abs(opening - self.target) < 0.01 else self.velocity
+        hands.drive(self.hand, self.target, speed)
+        if abs(opening - self.target) < 0.002:
+            if self.closing and self.target < 0.005 and not any(hands.touch(self.hand)):
+                raise GoalError("grip_failure", reason="the fingers closed on nothing", touch=[False, False])
+            return True
+        if self.closing:
+            touched = hands.touched(self.hand)
+            if touched[0] and touched[1]:
+                self.stalled += dt
+                if self.stalled > 0.15:
+                    common = touched[0] & touched[1]
+                    if not common:
+                        raise GoalError("grip_failure", reason="the fingers touch different things")
+                    body, link = sorted(common)[0]
+                    self.holding = robot.grasp(self.hand, body, link)
+                    return True
+            else:
+                self.stalled = 0.0
+        if self.elapsed > self.timeout:
+            touch = hands.touch(self.hand)
+            raise GoalError("grip_failure", reason="the fingers are blocked", touch=list(touch))
+        return False
+
+    def result(self) -> dict[str, Any]:
+        hands = self.robot.hands
+        return {"touch": list(hands.touch(self.hand)), "opening": hands.opening(self.hand),
+                "holding": self.holding is not None}
+
+
+class CameraGoal:
+    """Pan, tilt and zoom the camera."""
+
+    def __init__(self, robot: Robot, params: dict[str, Any]) -> None:
+        self.robot = robot
+        state = robot.camera_state()
+        self.pan = float(params.get("pan", state.pan))
+        self.tilt = float(params.get("tilt", state.tilt))
+        self.zoom = float(params.get("zoom", state.zoom))
+        limits = robot.camera_limits()
+        for name, value in (("pan", self.pan), ("tilt", self.tilt), ("zoom", self.zoom)):
+            lo, hi = limits[name]
+            if not lo <= value <= hi:
+                raise GoalError("location_unreachable", reason=f"camera {name} outside {lo}..{hi}", value=value)
+
+    def tick(self, dt: float) -> bool:
+        robot = self.robot
+        robot.drive_camera(self.pan, self.tilt)
+        robot.zoom = robot.zoom + max(-dt, min(dt, self.zoom - robot.zoom))
+        state = robot.camera_state()
+        return abs(state.pan - self.pan) < 0.01 and abs(state.tilt - self.tilt) < 0.01 and abs(robot.zoom - self.zoom) < 1e-3
+
+    def result(self) -> dict[str, Any]:
+        state = self.robot.camera_state()
+        return {"pan": state.pan, "tilt": state.tilt, "zoom": state.zoom}
+
+
+class DryGoal:
+    """Dry a hand's gripper (wipe it on the robot's towel): takes dry_s seconds."""
+
+    def __init__(self, robot: Robot, params: dict[str, Any]) -> None:
+        self.robot = robot
+        self.hand = robot.arm_param(params, key="hand")
+        if self.hand in robot.hands.grasps:
+            raise GoalError("hand_unavailable", reason="the hand holds something", hand=self.hand)
+        self.remaining = robot.dry_seconds
+
+    def tick(self, dt: float) -> bool:
+        self.remaining -= dt
+        if self.remaining <= 0:
+            self.robot.hands.wet[self.hand] = False
+            return True
+        return False
+
+    def result(self) -> dict[str, Any]:
+        return {"hand": self.hand, "wet": self.robot.hands.wet[self.hand]}

@@ -1,0 +1,162 @@
+"""Base path planning: grid A* over the round footprint, against furniture as it is now.
+
+The floor plan is rasterised from the boxes of the static bodies at their current pose
+(so an open door or a pulled-out drawer blocks the floor it covers) and from obstacle
+bodies. A cell is blocked when the footprint (base radius plus arm overhang) centred on it
+would overlap a box; cells near boxes cost more, so that paths keep some clearance.
+"""
+from __future__ import annotations
+
+import heapq
+import math
+from collections.abc import Iterable
+
+import numpy as np
+import pybullet as p
+
+from .bodies import BoxRecord
+
+RESOLUTION = 0.05
+FOOTPRINT = 0.33
+CLEARANCE = 0.42
+
+
+def box_rectangles(client: int, boxes: Iterable[BoxRecord], max_z: float = 1.6) -> list[tuple[np.ndarray, np.ndarray]]:
+    """Floor projections of boxes as (centre, axes*half) pairs: 2-vector, 2x2 matrix."""
+    out = []
+    cache: dict[tuple[int, int], tuple] = {}
+    for rec in boxes:
+        key = (rec.body, rec.link)
+        if key not in cache:
+            if rec.link < 0:
+                cache[key] = p.getBasePositionAndOrientation(rec.body, physicsClientId=client)
+            else:
+                state = p.getLinkState(rec.body, rec.link, computeForwardKinematics=True, physicsClientId=client)
+                cache[key] = (state[4], state[5])
+        frame_pos, frame_orn = cache[key]
+        local_orn = p.getQuaternionFromEuler([0, 0, rec.yaw])
+        pos, orn = p.multiplyTransforms(frame_pos, frame_orn, rec.position, local_orn, physicsClientId=client)
+        rot = np.array(p.getMatrixFromQuaternion(orn, physicsClientId=client)).reshape(3, 3)
+        half = np.array(rec.half)
+        corners = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)]) * half
+        world = corners @ rot.T + np.array(pos)
+        if world[:, 2].min() > max_z or world[:, 2].max() < 0.02:
+            continue
+        axis = rot[:2, 0]
+        norm = float(np.linalg.norm(axis))
+        axis = axis / norm if norm > 1e-6 else np.array([1.0, 0.0])
+        perp = np.array([-axis[1], axis[0]])
+        flat = world[:, :2]
+        u, v = flat @ axis, flat @ perp
+        centre = axis * (u.max() + u.min()) / 2 + perp * (v.max() + v.min()) / 2
+        axes = np.stack([axis * (u.max() - u.min()) / 2, perp * (v.max() - v.min()) / 2])
+        out.append((centre, axes))
+    return out
+
+
+class FloorGrid:
+    """Clearance of each floor cell to the nearest box, and A* over the free cells."""
+
+    def __init__(self, size: tuple[float, float], rectangles: list[tuple[np.ndarray, np.ndarray]]) -> None:
+        self.nx = int(math.ceil(size[0] / RESOLUTION))
+        self.ny = int(math.ceil(size[1] / RESOLUTION))
+        xs = (np.arange(self.nx) + 0.5) * RESOLUTION
+        ys = (np.arange(self.ny) + 0.5) * RESOLUTION
+        gx, gy = np.meshgrid(xs, ys, indexing="ij")
+        self.size = size
+        self.rectangles = rectangles
+        self.clearance = self.exact(np.stack([gx, gy], axis=-1))
+
+    def exact(self, points: np.ndarray) -> np.ndarray:
+        """Distance from points (..., 2) to the nearest box or room wall (negative inside a box)."""
+        gx, gy = points[..., 0], points[..., 1]
+        clearance = np.minimum(np.minimum(gx, self.size[0] - gx), np.minimum(gy, self.size[1] - gy))
+        for centre, axes in self.rectangles:
+            half = np.linalg.norm(axes, axis=1)
+            unit = axes / np.maximum(half[:, None], 1e-9)
+            rel = points - centre
+            u = np.abs(rel @ unit[0]) - half[0]
+            v = np.abs(rel @ unit[1]) - half[1]
+            outside = np.hypot(np.maximum(u, 0), np.maximum(v, 0))
+            inside = np.minimum(np.maximum(u, v), 0)
+            clearance = np.minimum(clearance, outside + inside)
+        return clearance
+
+    def cell(self, x: float, y: float) -> tuple[int, int]:
+        """The cell that contains a floor point (clamped to the grid)."""
+        return (min(max(int(x / RESOLUTION), 0), self.nx - 1), min(max(int(y / RESOLUTION), 0), self.ny - 1))
+
+    def clearance_at(self, x: float, y: float) -> float:
+        """Distance from a floor point to the nearest box."""
+        return float(self.exact(np.array([x, y], float)))
+
+    def free(self, x: float, y: float) -> bool:
+        """True if the footprint centred on the point touches no box."""
+        return self.clearance_at(x, y) >= FOOTPRINT
+
+    def _line_free(self, a: tuple[float, float], b: tuple[float, float]) -> bool:
+        steps = max(2, int(math.dist(a, b) / (RESOLUTION / 2)))
+        for k in range(steps + 1):
+            t = k / steps
+            if not self.free(a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t):
+                return False
+        return True
+
+    def plan(self, start: tuple[float, float], goal: tuple[float, float]) -> list[tuple[float, float]] | None:
+        """A shortcut A* path from start to goal (both included), or None if there is none.
+
+        The start cell may lie inside the footprint margin (the robot stands close to
+        furniture after a reach); the search leaves it for free cells.
+        """
+        if not self.free(*goal):
+            return None
+        s, g = self.cell(*start), self.cell(*goal)
+        if self.clearance_at(*start) < FOOTPRINT - 0.06:
+            return None
+        frontier = [(0.0, 0.0, s)]
+        came: dict[tuple[int, int], tuple[int, int] | None] = {s: None}
+        cost = {s: 0.0}
+        moves = [(dx, dy, math.hypot(dx, dy)) for dx in (-1, 0, 1) for dy in (-1, 0, 1) if dx or dy]
+        while frontier:
+            _, c, cur = heapq.heappop(frontier)
+            if cur == g:
+                break
+            if c > cost[cur]:
+                continue
+            for dx, dy, step in moves:
+                nxt = (cur[0] + dx, cur[1] + dy)
+                if not (0 <= nxt[0] < self.nx and 0 <= nxt[1] < self.ny):
+                    continue
+                clear = self.clearance[nxt]
+                if clear < FOOTPRINT and clear < self.clearance[cur] and nxt != g:
+                    continue
+                penalty = 1.0 + 3.0 * max(0.0, CLEARANCE - clear) / CLEARANCE
+                new = c + step * RESOLUTION * penalty
+                if new < cost.get(nxt, math.inf):
+                    cost[nxt] = new
+                    came[nxt] = cur
+                    h = math.dist(nxt, g) * RESOLUTION
+                    heapq.heappush(frontier, (new + h, new, nxt))
+        if g not in came:
+            return None
+        cells = []
+        cur: tuple[int, int] | None = g
+        while cur is not None:
+            cells.append(((cur[0] + 0.5) * RESOLUTION, (cur[1] + 0.5) * RESOLUTION))
+            cur = came[cur]
+        cells.reverse()
+        cells[0], cells[-1] = start, goal
+        path = [cells[0]]
+        k = 0
+        while k < len(cells) - 1:
+            far = len(cells) - 1
+            while far > k + 1 and not self._line_free(cells[k], cells[far]):
+                far -= 1
+            path.append(cells[far])
+            k = far
+        return path
+
+
+def angle_diff(a: float, b: float) -> float:
+    """a - b wrapped into [-pi, pi)."""
+    return (a - b + math.pi) % (2 * math.pi) - math.pi

@@ -1,0 +1,161 @@
+"""Perception from the mast camera: what is in view, not occluded, with seeded noise.
+
+An object is seen when one of its sample points (its middle and near its top) lies in the
+view frustum and a ray from the camera reaches it first (rayTestBatch). A closed door or
+the worktop over a closed drawer stops the rays, so what is inside stays hidden. Percepts
+carry no identity for objects (the knowledge base associates them); furniture parts and
+devices of the semantic map come with their name and state.
+"""
+from __future__ import annotations
+
+import math
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+import pybullet as p
+
+from .objects import SimObject
+from .values import Percept, Pose
+
+if TYPE_CHECKING:
+    from .sim import Sim
+
+FOV_DEG = 60.0
+ASPECT = 4.0 / 3.0
+NEAR, FAR = 0.1, 6.0
+
+
+class Camera:
+    """The simulated camera: frustum, occlusion rays, noise, percept building."""
+
+    def __init__(self, sim: Sim) -> None:
+        self.sim = sim
+        self.client = sim.client
+
+    def _frame(self) -> tuple[np.ndarray, np.ndarray]:
+        pose = self.sim.robot.model.camera_pose()
+        rot = np.array(p.getMatrixFromQuaternion(pose.orientation, physicsClientId=self.client)).reshape(3, 3)
+        return np.array(pose.position), rot
+
+    def in_frustum(self, point: np.ndarray, origin: np.ndarray, rot: np.ndarray) -> bool:
+        """True if a world point lies in the view frustum at the current zoom."""
+        local = rot.T @ (point - origin)
+        depth = local[0]
+        if not NEAR <= depth <= FAR:
+            return False
+        half_v = math.radians(FOV_DEG / self.sim.robot.zoom) / 2
+        half_h = math.atan(math.tan(half_v) * ASPECT)
+        return abs(local[1]) <= depth * math.tan(half_h) and abs(local[2]) <= depth * math.tan(half_v)
+
+    def visible_points(self, targets: list[tuple[np.ndarray, int, int | None]]) -> list[bool]:
+        """For (point, body, link) targets: in view and the ray hits that body first."""
+        origin, rot = self._frame()
+        start = origin + rot[:, 0] * 0.03
+        results = [False] * len(targets)
+        todo = [k for k, (pt, _, _) in enumerate(targets) if self.in_frustum(pt, origin, rot)]
+        if not todo:
+            return results
+        hits = p.rayTestBatch([start.tolist()] * len(todo), [targets[k][0].tolist() for k in todo],
+                              physicsClientId=self.client)
+        for k, hit in zip(todo, hits):
+            _, body, link = targets[k]
+            hit_body, hit_link, fraction = hit[0], hit[1], hit[2]
+            if hit_body == -1 or fraction > 0.995:
+                results[k] = True
+            elif hit_body == body and (link is None or hit_link == link):
+                results[k] = True
+        return results
+
+    def visible_point(self, point: tuple[float, float, float]) -> bool:
+        """In view and nothing in the way up to 2 cm before the point."""
+        origin, rot = self._frame()
+        target = np.array(point, float)
+        if not self.in_frustum(target, origin, rot):
+            return False
+        start = origin + rot[:, 0] * 0.03
+        direction = target - start
+        end = start + direction * max(0.0, 1.0 - 0.02 / max(float(np.linalg.norm(direction)), 1e-6))
+        hit = p.rayTest(start.tolist(), end.tolist(), physicsClientId=self.client)[0]
+        return hit[0] == -1
+
+    def _object_targets(self, obj: SimObject) -> list[tuple[np.ndarray, int, int | None]]:
+        pos, orn = p.getBasePositionAndOrientation(obj.body, physicsClientId=self.client)
+        rot = np.array(p.getMatrixFromQuaternion(orn, physicsClientId=self.client)).reshape(3, 3)
+        h = obj.type.height
+        return [(np.array(pos) + rot @ np.array([0.0, 0.0, h * f]), obj.body, None) for f in (0.5, 0.92)]
+
+    def perceive(self) -> list[Percept]:
+        """Percepts of the visible objects and named parts, in a stable order."""
+        sim = self.sim
+        noise = sim.faults.perception
+        targets: list[tuple[np.ndarray, int, int | None]] = []
+        owners: list[tuple[str, str]] = []
+        for name in sorted(sim.objects):
+            for target in self._object_targets(sim.objects[name]):
+                targets.append(target)
+                owners.append(("object", name))
+        for name in sorted(sim.kitchen.parts):
+            part = sim.kitchen.parts[name]
+            targets.append((np.array(sim.handle_position(name)), part.body, part.joint))
+            owners.append(("part", name))
+        for name in sorted(sim.kitchen.devices):
+            device = sim.kitchen.devices[name]
+            pos, _ = p.getBasePositionAndOrientation(device.switch, physicsClientId=self.client)
+            targets.append((np.array(pos) + np.array([0.0, 0.0, 0.025]), device.switch, None))
+            owners.append(("device", name))
+        seen: dict[tuple[str, str], bool] = {}
+        for owner, ok in zip(owners, self.visible_points(targets)):
+            seen[owner] = seen.get(owner, False) or ok
+        percepts = []
+        for (kind, name), ok in seen.items():
+            if not ok:
+                continue
+            if noise.misdetection > 0 and sim.rng.random() < noise.misdetection:
+                sim.faults.record("misdetection", what=name)
+                continue
+            percepts.append(self._percept(kind, name, noise.pose_noise_m, noise.yaw_noise_rad))
+        return percepts
+
+    def _noisy(self, pos: Any, yaw: float, sigma: float, sigma_yaw: float) -> Pose:
+        rng = self.sim.rng
+        dx, dy, dz = rng.normal(0.0, sigma, 3) if sigma > 0 else (0.0, 0.0, 0.0)
+        dyaw = float(rng.normal(0.0, sigma_yaw)) if sigma_yaw > 0 else 0.0
+        yaw = math.atan2(math.sin(yaw + dyaw), math.cos(yaw + dyaw))
+        return Pose(float(pos[0] + dx), float(pos[1] + dy), float(pos[2] + dz), yaw)
+
+    def _percept(self, kind: str, name: str, sigma: float, sigma_yaw: float) -> Percept:
+        sim = self.sim
+        if kind == "object":
+            obj = sim.objects[name]
+            pos, orn = p.getBasePositionAndOrientation(obj.body, physicsClientId=self.client)
+            yaw = p.getEulerFromQuaternion(orn, physicsClientId=self.client)[2]
+            props: dict[str, Any] = {"status": obj.status}
+            if obj.colour is not None:
+                props["colour"] = obj.colour
+            if obj.type.is_container:
+                props["content"] = sorted(k for k, v in obj.content.items() if v > 1e-4)
+                props["fill_level"] = round(obj.fill_level, 3)
+                props["boiling"] = sim.processes.boiling(obj)
+            return Percept(obj.type.name, self._noisy(pos, yaw, sigma, sigma_yaw), props)
+        if kind == "part":
+            part = sim.kitchen.parts[name]
+            value = sim.part_position(name)
+            props = {"opening": value} if part.kind == "prismatic" else {"angle": value}
+            kind_name = "drawer" if part.kind == "prismatic" else "door"
+            x, y, z = sim.handle_position(name)
+            return Percept(kind_name, self._noisy((x, y, z), 0.0, sigma, 0.0), props, name=name)
+        device = sim.kitchen.devices[name]
+        x, y, z = device.position
+        return Percept(device.kind, self._noisy((x, y, z), 0.0, sigma, 0.0), {"on": sim.processes.is_on(name)},
+                       name=name)
+
+    def render(self, width: int, height: int) -> np.ndarray:
+        """An RGB image from the camera (TinyRenderer)."""
+        origin, rot = self._frame()
+        target = origin + rot[:, 0]
+        view = p.computeViewMatrix(origin.tolist(), target.tolist(), rot[:, 2].tolist(), physicsClientId=self.client)
+        proj = p.computeProjectionMatrixFOV(FOV_DEG / self.sim.robot.zoom, width / height, NEAR, FAR,
+                                            physicsClientId=self.client)
+        image = p.getCameraImage(width, height, view, proj, renderer=p.ER_TINY_RENDERER, physicsClientId=self.client)
+        rgba = np.reshape(np.asarray(image[2], dtype=np.uint8), (height, width, 4))
+        return rgba[:, :, :3].copy()

@@ -1,0 +1,98 @@
+"""RRT-Connect in an arm's joint space, seeded from the simulator's Generator.
+
+Two trees grow towards random samples and towards each other; edges are checked at a
+fixed joint-space resolution; the found path is shortcut. See python/sim/README.md for
+why this is used instead of OMPL.
+"""
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+
+import numpy as np
+
+Config = np.ndarray
+
+
+def _edge_free(a: Config, b: Config, valid: Callable[[Config], bool], resolution: float) -> bool:
+    steps = int(np.ceil(np.max(np.abs(b - a)) / resolution))
+    for k in range(1, steps + 1):
+        if not valid(a + (b - a) * (k / steps)):
+            return False
+    return True
+
+
+class _Tree:
+    def __init__(self, root: Config) -> None:
+        self.nodes = [root]
+        self.parents = [-1]
+
+    def nearest(self, q: Config) -> int:
+        return int(np.argmin([np.sum((n - q) ** 2) for n in self.nodes]))
+
+    def add(self, q: Config, parent: int) -> int:
+        self.nodes.append(q)
+        self.parents.append(parent)
+        return len(self.nodes) - 1
+
+    def path_to(self, index: int) -> list[Config]:
+        out = []
+        while index >= 0:
+            out.append(self.nodes[index])
+            index = self.parents[index]
+        return out[::-1]
+
+
+def _extend(tree: _Tree, target: Config, valid: Callable[[Config], bool], step: float,
+            resolution: float) -> tuple[str, int]:
+    near = tree.nearest(target)
+    q = tree.nodes[near]
+    delta = target - q
+    dist = float(np.max(np.abs(delta)))
+    new = target if dist <= step else q + delta * (step / dist)
+    if not _edge_free(q, new, valid, resolution):
+        return "trapped", near
+    index = tree.add(new, near)
+    return ("reached" if dist <= step else "advanced"), index
+
+
+def rrt_connect(start: Sequence[float], goal: Sequence[float], lower: Sequence[float], upper: Sequence[float],
+                valid: Callable[[Config], bool], rng: np.random.Generator, max_iterations: int = 400,
+                step: float = 0.3, resolution: float = 0.05) -> list[Config] | None:
+    """A collision-free joint path from start to goal, or None within max_iterations."""
+    qs, qg = np.asarray(start, float), np.asarray(goal, float)
+    lo, hi = np.asarray(lower, float), np.asarray(upper, float)
+    if not valid(qg):
+        return None
+    if _edge_free(qs, qg, valid, resolution):
+        return [qs, qg]
+    a, b = _Tree(qs), _Tree(qg)
+    for _ in range(max_iterations):
+        sample = rng.uniform(lo, hi)
+        status, index = _extend(a, sample, valid, step, resolution)
+        if status != "trapped":
+            target = a.nodes[index]
+            while True:
+                status_b, index_b = _extend(b, target, valid, step, resolution)
+                if status_b != "advanced":
+                    break
+            if status_b == "reached":
+                path_a, path_b = a.path_to(index), b.path_to(index_b)
+                path = path_a + path_b[::-1][1:]
+                if not np.allclose(path[0], qs):
+                    path = path[::-1]
+                return shortcut(path, valid, resolution, rng)
+        a, b = b, a
+    return None
+
+
+def shortcut(path: list[Config], valid: Callable[[Config], bool], resolution: float,
+             rng: np.random.Generator, tries: int = 30) -> list[Config]:
+    """Drop waypoints whose neighbours see each other."""
+    path = list(path)
+    for _ in range(tries):
+        if len(path) <= 2:
+            break
+        i, j = sorted(rng.choice(len(path), size=2, replace=False))
+        if j - i > 1 and _edge_free(path[i], path[j], valid, resolution):
+            path = path[:i + 1] + path[j:]
+    return path

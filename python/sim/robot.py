@@ -1,0 +1,241 @@
+"""The robot interface: basic goals by name, their controllers, and the robot's state.
+
+Goals run on channels (base, each arm, each hand, camera). A new base or camera goal
+preempts the running one; an arm or hand that is busy refuses a new goal with
+hand_unavailable. A hand that loses what it held (a slip) fails the goals that were moving
+it with entity_lost.
+"""
+from __future__ import annotations
+
+import math
+from typing import TYPE_CHECKING, Any, Callable
+
+import numpy as np
+import pybullet as p
+
+from . import b21_model as model
+from .arm import ArmKinematics, drive_arm
+from .base import BaseNavigate, BaseTurn
+from .controllers import ArmGoal, ArmsGoal, CameraGoal, DryGoal, GripperGoal
+from .goals import Failure, GoalError, GoalHandle
+from .gripper import Hands
+from .navigation import FloorGrid, box_rectangles
+from .robot_model import ARMS, RobotModel
+from .values import CameraState, Pose2D, RobotState
+
+if TYPE_CHECKING:
+    from .sim import Sim
+
+ZOOM_LIMITS = (1.0, 4.0)
+
+
+def _channels(name: str, params: dict[str, Any]) -> list[str]:
+    if name in ("base_turn", "base_navigate"):
+        return ["base"]
+    if name == "camera":
+        return ["camera"]
+    if name == "arms_pose":
+        return ["arm:left", "arm:right"]
+    if name in ("gripper", "gripper_dry"):
+        return [f"hand:{params.get('hand')}"]
+    return [f"arm:{params.get('arm')}"]
+
+
+class Robot:
+    """The B21 in the simulator: start goals, read state."""
+
+    GOALS: dict[str, Callable[..., Any]] = {
+        "base_turn": BaseTurn, "base_navigate": BaseNavigate, "arm_joints": ArmGoal.joints,
+        "arm_pose": ArmGoal.pose, "arms_pose": ArmsGoal, "wrist_turn": ArmGoal.wrist, "gripper": GripperGoal,
+        "camera": CameraGoal, "gripper_dry": DryGoal}
+
+    def __init__(self, sim: Sim, start: tuple[float, float, float]) -> None:
+        self.sim = sim
+        self.client = sim.client
+        self.model = RobotModel(sim.client, str(sim.world.robot_model), start)
+        self.hands = Hands(self.model)
+        self.kinematics = ArmKinematics(self.model, lambda: set(self.static_bodies), self.hands, sim.rng)
+        self.floor = sim.floor
+        self.static_bodies = set(sim.kitchen.static_bodies())
+        self.zoom = 1.0
+        self.dry_seconds = 3.0
+        self._base = Pose2D(*start)
+        self._base_velocity = (0.0, 0.0, 0.0)
+        self.running: dict[str, tuple[GoalHandle, Any]] = {}
+        self.tails: dict[str, Any] = {}
+        self.grasp_hooks: list[Callable[[str, int], None]] = []
+        for arm in ARMS:
+            self.model.set_arm(arm, model.IDLE)
+            drive_arm(self.model, arm, np.array(model.IDLE))
+            self.hands.drive(arm, 0.08, 0.1)
+            for finger in self.model.arms[arm].fingers:
+                p.resetJointState(self.model.body, finger, 0.04, physicsClientId=self.client)
+        for joint in (self.model.pan, self.model.tilt):
+            p.setJointMotorControl2(self.model.body, joint, p.POSITION_CONTROL, targetPosition=0.0, force=20.0,
+                                    maxVelocity=1.5, physicsClientId=self.client)
+
+    # --- goals -----------------------------------------------------------------------
+    def start(self, goal: str, params: dict[str, Any] | None = None) -> GoalHandle:
+        """Start a basic goal; it runs while the simulator steps. Unknown names raise ValueError."""
+        params = dict(params or {})
+        if goal not in self.GOALS:
+            raise ValueError(f"unknown basic goal {goal!r} (one of {', '.join(self.GOALS)})")
+        handle = GoalHandle(goal, params, self.sim.time)
+        channels = _channels(goal, params)
+        busy = [c for c in channels if c in self.running and c.startswith(("arm", "hand"))]
+        if busy:
+            handle.fail(self.sim.time, Failure("hand_unavailable", {"reason": "busy", "channel": busy[0]}))
+            return handle
+        try:
+            controller = self.GOALS[goal](self, params)
+        except GoalError as error:
+            handle.fail(self.sim.time, error.failure)
+            return handle
+        except (KeyError, TypeError, ValueError) as error:
+            raise ValueError(f"bad parameters for {goal}: {error}") from error
+        for channel in channels:
+            if channel in self.running:
+                self.running.pop(channel)[0].cancel()
+            self.tails.pop(channel, None)
+            self.running[channel] = (handle, controller)
+        return handle
+
+    def tick(self, dt: float) -> None:
+        """Run every controller for one step; end goals that finished or failed."""
+        for channel, tail in list(self.tails.items()):
+            if tail.tick(dt):
+                del self.tails[channel]
+        seen: set[int] = set()
+        for channel, (handle, controller) in list(self.running.items()):
+            if id(handle) in seen or handle.done:
+                continue
+            seen.add(id(handle))
+            if handle.cancelled:
+                self._end(handle)
+                handle.succeed(self.sim.time, cancelled=True)
+                continue
+            try:
+                finished = controller.tick(dt)
+            except GoalError as error:
+                self._end(handle)
+                self._stop(channel)
+                handle.fail(self.sim.time, error.failure)
+                continue
+            if finished:
+                self._end(handle)
+                handle.succeed(self.sim.time, **controller.result())
+            elif getattr(controller, "finished", False):
+                self._end(handle)
+                self.tails[channel] = controller
+                handle.succeed(self.sim.time, **controller.result())
+
+    def _end(self, handle: GoalHandle) -> None:
+        for channel in [c for c, (h, _) in self.running.items() if h is handle]:
+            del self.running[channel]
+
+    def _stop(self, channel: str) -> None:
+        """Hold an arm where it is after a failure (no drifting towards a stale target)."""
+        if channel.startswith("arm:"):
+            arm = channel[4:]
+            drive_arm(self.model, arm, np.array(self.model.joint_positions(self.model.arms[arm].joints)))
+        if channel == "base":
+            self._base_velocity = (0.0, 0.0, 0.0)
+
+    def lose(self, hand: str, reason: str) -> None:
+        """A held object slipped: release it and fail the goals that move it."""
+        grasp = self.hands.release(hand)
+        if grasp is None:
+            return
+        for channel in (f"arm:{hand}", "base"):
+            if channel in self.running:
+                handle, _ = self.running[channel]
+                self._end(handle)
+                self._stop(channel)
+                handle.fail(self.sim.time, Failure("entity_lost", {"reason": reason, "hand": hand}))
+
+    # --- helpers the controllers use ---------------------------------------------------
+    def arm_param(self, params: dict[str, Any], key: str = "arm") -> str:
+        """The arm or hand named in params (ValueError if it is not left or right)."""
+        value = params.get(key)
+        if value not in ARMS:
+            raise ValueError(f"'{key}' must be left or right, got {value!r}")
+        return str(value)
+
+    def base_pose(self) -> Pose2D:
+        return self._base
+
+    def set_base(self, x: float, y: float, yaw: float, velocity: tuple[float, float, float]) -> None:
+        """Move the kinematic base."""
+        yaw = math.atan2(math.sin(yaw), math.cos(yaw))
+        self._base = Pose2D(float(x), float(y), float(yaw))
+        self._base_velocity = velocity
+        p.resetBasePositionAndOrientation(self.model.body, [x, y, 0.0], p.getQuaternionFromEuler([0, 0, yaw]),
+                                          physicsClientId=self.client)
+
+    def shoulder_position(self, arm: str) -> tuple[float, float, float]:
+        x, y, yaw = self._base
+        sx, sy, sz = model.SHOULDER
+        sy = sy if arm == "left" else -sy
+        return (x + math.cos(yaw) * sx - math.sin(yaw) * sy, y + math.sin(yaw) * sx + math.cos(yaw) * sy, sz)
+
+    def floor_grid(self, extra: set[int] = frozenset()) -> FloorGrid:  # type: ignore[assignment]
+        """The floor plan now: furniture at its current articulation, obstacles, extra bodies."""
+        boxes = [b for b in self.sim.builder.boxes if b.body in self.static_bodies or b.body in self.sim.obstacles]
+        rects = box_rectangles(self.client, boxes)
+        for body in extra:
+            if body not in self.static_bodies and body not in self.sim.obstacles:
+                lo, hi = p.getAABB(body, physicsClientId=self.client)
+                centre = np.array([(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2])
+                rects.append((centre, np.diag([(hi[0] - lo[0]) / 2, (hi[1] - lo[1]) / 2])))
+        return FloorGrid(self.sim.world.room_size, rects)
+
+    def hands_held(self) -> set[int]:
+        return {g.body for g in self.hands.grasps.values()}
+
+    def body_name(self, body: int) -> str:
+        return self.sim.body_name(body)
+
+    def grasp(self, hand: str, body: int, link: int) -> str:
+        """Both fingers stalled on (body, link): hold it unless the gripper is wet."""
+        name = self.sim.body_name(body)
+        if self.hands.wet[hand]:
+            raise GoalError("grip_failure", reason="the object slips out of the wet gripper", hand=hand, wet=True)
+        articulated = any(part.body == body for part in self.sim.kitchen.parts.values())
+        if body in self.static_bodies and not articulated:
+            raise GoalError("grip_failure", reason="cannot hold fixed furniture", body=name)
+        self.hands.hold(hand, body, link, articulated, self.sim.time)
+        for hook in self.grasp_hooks:
+            hook(hand, body)
+        return name
+
+    def release(self, hand: str) -> None:
+        self.hands.release(hand)
+
+    def camera_limits(self) -> dict[str, tuple[float, float]]:
+        return {"pan": (model.CAMERA_PAN[0], model.CAMERA_PAN[1]), "tilt": (model.CAMERA_TILT[0], model.CAMERA_TILT[1]),
+                "zoom": ZOOM_LIMITS}
+
+    def drive_camera(self, pan: float, tilt: float) -> None:
+        p.setJointMotorControlArray(self.model.body, [self.model.pan, self.model.tilt], p.POSITION_CONTROL,
+                                    targetPositions=[pan, tilt], forces=[20.0, 20.0], physicsClientId=self.client)
+
+    def camera_state(self) -> CameraState:
+        pan, tilt = self.model.joint_positions([self.model.pan, self.model.tilt])
+        return CameraState(pan, tilt, self.zoom)
+
+    # --- state ---------------------------------------------------------------------------
+    def state(self) -> RobotState:
+        """The robot's state now (a few PyBullet reads)."""
+        joints, moving, fingers, touch = {}, {}, {}, {}
+        for arm in ARMS:
+            idx = self.model.arms[arm]
+            states = p.getJointStates(self.model.body, idx.joints, physicsClientId=self.client)
+            joints[arm] = tuple(s[0] for s in states)
+            moving[arm] = f"arm:{arm}" in self.running or any(abs(s[1]) > 0.02 for s in states)
+            fingers[arm] = self.hands.opening(arm)
+            touch[arm] = self.hands.touch(arm)
+        vx, vy, w = self._base_velocity
+        base_moving = "base" in self.running or "base" in self.tails or math.hypot(vx, vy) > 1e-4 or abs(w) > 1e-4
+        return RobotState(time=self.sim.time, base=self._base, base_velocity=self._base_velocity,
+                          base_moving=base_moving, joints=joints, arm_moving=moving, fingers=fingers, touch=touch,
+                          camera=self.camera_state(), wet=dict(self.hands.wet))

@@ -1,0 +1,172 @@
+:- use_module(library(plunit)).
+
+:- begin_tests(beliefs, [cleanup(kb_reset)]).
+
+fresh :-
+    kb_reset.
+
+percept(Type, Pose, Props, _{type: Type, pose: Pose, properties: Props, name: none}).
+
+cups(Os) :-
+    fresh,
+    percept(cup, [4.3, 3.60, 0.95, 0.0], _{colour: red, status: clean}, P1),
+    percept(cup, [4.3, 3.90, 0.95, 0.0], _{colour: blue, status: clean}, P2),
+    belief_percepts([P1, P2], 1.0, Os).
+
+test(new_objects_named_by_type, Os == [cup_1, cup_2]) :-
+    cups(Os).
+
+test(pose_and_time, true(Pose-T == [4.3, 3.6, 0.95, 0.0]-1.0)) :-
+    cups(_),
+    object_pose(cup_1, Pose),
+    object_seen_at(cup_1, T).
+
+test(place_derived_from_pose, Place == in(cupboard)) :-
+    cups(_),
+    object_location(cup_1, Place).
+
+test(associated_when_seen_again, true(Os-Pose == [cup_1]-[4.33, 3.62, 0.95, 0.1])) :-
+    cups(_),
+    percept(cup, [4.33, 3.62, 0.95, 0.1], _{status: clean}, P),
+    belief_percepts([P], 2.0, Os),
+    object_pose(cup_1, Pose).
+
+test(time_updated_when_seen_again, T == 2.0) :-
+    cups(_),
+    percept(cup, [4.31, 3.61, 0.95, 0.0], _{}, P),
+    belief_percepts([P], 2.0, _),
+    object_seen_at(cup_1, T).
+
+test(far_percept_is_a_new_object, Os == [cup_3]) :-
+    cups(_),
+    percept(cup, [2.5, 1.0, 0.78, 0.0], _{}, P),
+    belief_percepts([P], 2.0, Os).
+
+test(other_type_is_a_new_object, Os == [plate_1]) :-
+    cups(_),
+    percept(plate, [4.3, 3.60, 0.95, 0.0], _{}, P),
+    belief_percepts([P], 2.0, Os).
+
+test(two_percepts_never_one_object, Os == [cup_1, cup_3]) :-
+    cups(_),
+    percept(cup, [4.3, 3.60, 0.95, 0.0], _{}, P1),
+    percept(cup, [4.32, 3.62, 0.95, 0.0], _{}, P2),
+    belief_percepts([P1, P2], 2.0, Os).
+
+test(properties_updated, [nondet, true(C == green)]) :-
+    cups(_),
+    percept(cup, [4.3, 3.60, 0.95, 0.0], _{colour: green}, P),
+    belief_percepts([P], 2.0, _),
+    object_property(cup_1, colour, C).
+
+test(most_recent_first, Cups == [cup_1, cup_2]) :-
+    cups(_),
+    percept(cup, [4.3, 3.60, 0.95, 0.0], _{}, P),
+    belief_percepts([P], 2.0, _),
+    findall(C, believed_instance(cup, C), Cups).
+
+test(janus_style_percept, Os == [cup_1]) :-
+    fresh,
+    belief_percepts([py{type: cup, pose: [2.5, 1, 0.78], properties: py{colour: red},
+                        name: @(none)}], 1, Os).
+
+test(door_starts_closed, S == closed) :-
+    fresh,
+    part_state(cupboard_door, state, S).
+
+test(door_percept_opens, [nondet, true(S-A == open-1.2)]) :-
+    fresh,
+    belief_percepts([_{type: door, pose: [4.0, 3.5, 0.6, 0.0], properties: _{angle: 1.2},
+                       name: cupboard_door}], 1.0, [cupboard_door]),
+    part_state(cupboard_door, state, S),
+    part_state(cupboard_door, angle, A),
+    container_open(cupboard).
+
+test(door_percept_closes, [nondet, true(S == closed)]) :-
+    fresh,
+    belief_percepts([_{type: door, pose: [4.0, 3.5, 0.6, 0.0], properties: _{angle: 1.2},
+                       name: cupboard_door}], 1.0, _),
+    belief_percepts([_{type: door, pose: [4.0, 3.5, 0.6, 0.0], properties: _{angle: 0.0},
+                       name: cupboard_door}], 2.0, _),
+    part_state(cupboard_door, state, S).
+
+test(closed_cupboard_not_open, fail) :-
+    fresh,
+    container_open(cupboard).
+
+test(robot_state, true(B == [1.0, 2.0, 0.5])) :-
+    fresh,
+    robot_state_update(_{time: 1.0, base: _{x: 1.0, y: 2.0, yaw: 0.5}}),
+    robot_base_pose(B).
+
+test(robot_state_clause_count_constant, Counts == [3, 3, 3, 3]) :-
+    fresh,
+    findall(N,
+            ( between(1, 4, I),
+              T is I * 0.1,
+              robot_state_update(_{time: T, base: [T, 0.0, 0.0],
+                                   touch: _{left: @(false)-(@(true))}}),
+              predicate_property(beliefs:robot_state_(_, _), number_of_clauses(N))
+            ),
+            Counts).
+
+test(robot_state_tuple_and_bools, V == [false, true]) :-
+    fresh,
+    robot_state_update(_{touch: _{left: @(false)-(@(true))}}),
+    robot_state(touch, Touch),
+    get_dict(left, Touch, V).
+
+test(holding_moves_with_the_base, true(abs(X - 3.0) < 1.0e-9)) :-
+    cups(_),
+    robot_state_update(_{time: 1.0, base: [4.3, 3.0, 0.0]}),
+    belief_holding(left, cup_1),
+    hand_holding(left, cup_1),
+    object_location(cup_1, in_hand(left)),
+    robot_state_update(_{time: 2.0, base: [3.0, 0.4, 0.0]}),
+    object_pose(cup_1, [X, Y, _, _]),
+    abs(Y - 1.0) < 1.0e-9.
+
+test(released_object_stays_on_table, Place == on(table)) :-
+    cups(_),
+    robot_state_update(_{time: 1.0, base: [4.3, 3.0, 0.0]}),
+    belief_holding(right, cup_1),
+    robot_state_update(_{time: 2.0, base: [2.5, 0.4, 0.0],
+                         hand_positions: _{right: [2.5, 1.0, 0.79]}}),
+    belief_released(right),
+    \+ hand_holding(right, _),
+    hand_free(right),
+    object_location(cup_1, Place).
+
+test(both_hands_hold) :-
+    cups(_),
+    belief_holding(both, cup_1),
+    hand_holding(left, cup_1),
+    hand_holding(right, cup_1),
+    \+ hand_free(_).
+
+test(object_moved_is_stale_until_seen) :-
+    cups(_),
+    object_moved(cup_1),
+    object_stale(cup_1),
+    percept(cup, [4.3, 3.60, 0.95, 0.0], _{}, P),
+    belief_percepts([P], 5.0, _),
+    \+ object_stale(cup_1).
+
+test(failure_report, true(K-G-C == grip_failure-entity_gripped-ctx{hand: left})) :-
+    fresh,
+    failure_report(_{id: f1, kind: "grip_failure", goal: entity_gripped, time: 3.0,
+                     context: ctx{hand: left}}),
+    failure(f1, K, G, 3.0, C).
+
+test(goal_outcome_report, O == succeeded) :-
+    fresh,
+    goal_outcome_report(_{id: g1, goal: "entity_picked_up(cup)", outcome: "SUCCEEDED",
+                          time: 4.0}),
+    goal_outcome(g1, _, O, 4.0).
+
+test(reset_forgets, fail) :-
+    cups(_),
+    kb_reset,
+    believed_object(_).
+
+:- end_tests(beliefs).

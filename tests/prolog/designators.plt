@@ -1,0 +1,314 @@
+:- use_module(library(plunit)).
+
+:- begin_tests(designators, [cleanup(kb_reset)]).
+
+percept(Type, Pose, Props, _{type: Type, pose: Pose, properties: Props, name: none}).
+
+% The kitchen as the robot would see it: two cups on the cupboard's upper shelf, two
+% plates below, a dirty cup in the dishwasher, a pot on the worktop, a fork in the drawer.
+kitchen :-
+    kb_reset,
+    percept(cup, [4.3, 3.57, 0.95, 0.0], _{colour: red, status: clean}, C1),
+    percept(cup, [4.3, 3.93, 0.95, 0.0], _{colour: blue, status: clean}, C2),
+    percept(plate, [4.3, 3.57, 0.52, 0.0], _{colour: white, status: clean}, P1),
+    percept(plate, [4.3, 3.93, 0.52, 0.0], _{colour: green, status: clean}, P2),
+    percept(cup, [0.49, 3.68, 0.55, 0.0], _{colour: red, status: dirty}, C3),
+    percept(cooking_pot, [2.0, 3.43, 0.98, 0.0], _{status: clean}, Pot),
+    percept(fork, [2.0, 3.53, 0.70, 0.0], _{status: clean}, F),
+    belief_percepts([C1, C2, P1, P2, C3, Pot, F], 1.0, _).
+
+% ---------------------------------------------------------------- entities
+
+test(entity_by_type, all(C == [cup_3, cup_2, cup_1])) :-
+    kitchen,
+    designator_solution(some(entity, [type(cup)]), C).
+
+test(clean_cup, all(C == [cup_2, cup_1])) :-
+    kitchen,
+    designator_solution(some(entity, [type(cup), status(clean)]), C).
+
+test(by_colour, all(C == [cup_3, cup_1])) :-
+    kitchen,
+    designator_solution(some(entity, [type(cup), colour(red)]), C).
+
+test(functional, all(O == [cooking_pot_1, cup_3, cup_2, cup_1])) :-
+    kitchen,
+    designator_solution(some(entity, [can(contain_liquid), not(type(device))]), O).
+
+test(on_furniture, all(O == [cooking_pot_1])) :-
+    kitchen,
+    designator_solution(some(entity, [on(worktop)]), O).
+
+test(in_container, all(O == [plate_2, plate_1, cup_2, cup_1])) :-
+    kitchen,
+    designator_solution(some(entity, [in(cupboard)]), O).
+
+test(on_a_designated_place, all(O == [fork_1])) :-
+    kitchen,
+    designator_solution(some(entity, [in(some(entity, [type(drawer)]))]), O).
+
+test(near_closest_first, all(C == [cup_2, cup_1])) :-
+    kitchen,
+    designator_solution(some(entity, [type(cup), near([4.3, 4.0, 0.95])]), C).
+
+test(preferred_entities, all(C == [cup_1])) :-
+    kitchen,
+    designator_solution(some(entity, [type(cup), status(clean),
+                                      matches(preferred_entities(alice))]), C).
+
+test(preferred_entities_bob, all(C == [cup_2])) :-
+    kitchen,
+    designator_solution(some(entity, [type(cup), status(clean),
+                                      matches(preferred_entities(bob))]), C).
+
+test(figure_5_unused_plate, all(P == [plate_2, plate_1])) :-
+    kitchen,                        % no red plate: any unused plate will do
+    designator_solution(some(entity, [type(plate), status(unused),
+                                      matches(preferred_entities(alice))]), P).
+
+test(preferred_first_then_others, all(C == [cup_3, cup_1, cup_2])) :-
+    kitchen,
+    designator_solution(some(entity, [type(cup), preferred_by(alice)]), C).
+
+test(no_match, fail) :-
+    kitchen,
+    designator_solution(some(entity, [type(glass)]), _).
+
+test(flat_surface_is_furniture, nondet) :-
+    kitchen,
+    designator_solution(some(entity, [can(flat_surface)]), table).
+
+test(stale_object_left_out, all(C == [cup_2])) :-
+    kitchen,
+    object_moved(cup_1),
+    designator_solution(some(entity, [type(cup), status(clean)]), C).
+
+% ---------------------------------------------------------------- identity
+
+test(bind_and_reference, R == cup_2) :-
+    kitchen,
+    designator_create(some(entity, [type(cup), status(clean)]), D),
+    designator_bind(D, cup_2),
+    designator_reference(D, R).
+
+test(reference_first, Cs == [cup_1, cup_2]) :-
+    kitchen,
+    designator_create(some(entity, [type(cup), status(clean)]), D),
+    designator_bind(D, cup_1),
+    findall(C, designator_solution(D, C), Cs).
+
+test(moved_object_invalidates_reference, fail) :-
+    kitchen,
+    designator_create(some(entity, [type(cup)]), D),
+    designator_bind(D, cup_2),
+    object_moved(cup_2),
+    designator_reference(D, _).
+
+test(reference_expires_unless_seen, fail) :-
+    kitchen,
+    designator_create(some(entity, [type(cup)]), D),
+    designator_bind(D, cup_2),
+    robot_state_update(_{time: 100.0}),
+    designator_reference(D, _).
+
+test(old_reference_renewed_when_seen, R == cup_2) :-
+    kitchen,
+    designator_create(some(entity, [type(cup)]), D),
+    designator_bind(D, cup_2),
+    percept(cup, [4.3, 3.93, 0.95, 0.0], _{}, P),
+    belief_percepts([P], 95.0, _),
+    robot_state_update(_{time: 100.0}),
+    designator_reference(D, R).
+
+test(reference_checked_against_description, fail) :-
+    kitchen,
+    designator_create(some(entity, [type(cup), status(clean)]), D),
+    designator_bind(D, cup_2),
+    percept(cup, [4.3, 3.93, 0.95, 0.0], _{status: dirty}, P),
+    belief_percepts([P], 2.0, _),
+    designator_reference(D, _).
+
+test(invalidate, fail) :-
+    kitchen,
+    designator_create(some(entity, [type(cup)]), D),
+    designator_bind(D, cup_2),
+    designator_invalidate(D),
+    designator_reference(D, _).
+
+test(extend_equates_and_newest_is_used, true(Cs-New-R == [cup_1]-New-cup_1)) :-
+    kitchen,
+    designator_create(some(entity, [type(cup)]), D),
+    designator_bind(D, cup_1),
+    designator_extend(D, [colour(red), status(clean)], New),
+    designator_current(D, New),
+    designator_reference(New, R),
+    findall(C, designator_solution(D, C), Cs).
+
+test(extend_drops_reference_that_no_longer_fits, fail) :-
+    kitchen,
+    designator_create(some(entity, [type(cup)]), D),
+    designator_bind(D, cup_2),
+    designator_extend(D, [colour(red)], New),
+    designator_reference(New, _).
+
+test(next_solution_without_open_query, S == cup_1) :-
+    kitchen,
+    designator_next_solution(some(entity, [type(cup)]), [cup_3, cup_2], S).
+
+test(next_location_moves_on, true(D >= 0.05)) :-
+    kitchen,
+    L = some(location, [on(table)]),
+    designator_solution(L, First), !,
+    designator_next_solution(L, [First], Next),
+    location_distance(First, Next, D).
+
+% ---------------------------------------------------------------- locations
+
+test(cover_location_of_plate, P == [2.5, 0.86, 0.74]) :-
+    kitchen,
+    designator_solution(some(location, [on(table),
+                                        at(preferred_seating_location(alice, table)),
+                                        matches(entity_cover_location(plate_1))]), P), !.
+
+test(cover_layout_fork_left_knife_right, true(XF < XP)) :-
+    kitchen,
+    percept(fork, [2.0, 3.55, 0.70, 0.0], _{}, _),
+    cover_location(seat_south, class(fork), [XF, _, _]),
+    cover_location(seat_south, class(plate), [XP, _, _]),
+    cover_location(seat_south, class(knife), [XK, _, _]),
+    XK > XP.
+
+test(cover_for_a_class, P == [2.67, 1.03, 0.74]) :-
+    kitchen,
+    designator_solution(some(location, [on(table),
+                                        at(preferred_seating_location(alice, table)),
+                                        matches(entity_cover_location(cup))]), P), !.
+
+test(cover_of_east_seat_faces_west, true(X < 3.1)) :-
+    kitchen,
+    designator_solution(some(location, [at(preferred_seating_location(bob, table)),
+                                        matches(entity_cover_location(plate_1))]),
+                        [X, _, _]), !.
+
+test(occupied_cover_spot_gives_a_nearby_one, P == [2.46, 0.86, 0.74]) :-
+    kitchen,
+    percept(glass, [2.65, 0.86, 0.80, 0.0], _{}, G),
+    belief_percepts([G], 2.0, _),
+    designator_solution(some(location, [at(preferred_seating_location(alice, table)),
+                                        matches(entity_cover_location(plate_1))]), P), !.
+
+test(cover_spot_taken_throws_location_occupied,
+     throws(plan_failure(location_occupied, _))) :-
+    kitchen,
+    percept(bowl, [2.5, 0.86, 0.78, 0.0], _{}, B),
+    belief_percepts([B], 2.0, _),
+    designator_solution(some(location, [at(preferred_seating_location(alice, table)),
+                                        matches(entity_cover_location(plate_1))]), _).
+
+test(free_spot_on_littered_table, true(Free)) :-
+    kitchen,
+    designator_solution(some(location, [on(table), for(cup_1)]), [X0, Y0, _]), !,
+    percept(glass, [X0, Y0, 0.80, 0.0], _{}, G),
+    belief_percepts([G], 2.0, _),
+    designator_solution(some(location, [on(table), for(cup_1)]), [X, Y, Z]), !,
+    Free = ( Z =:= 0.74, sqrt((X-X0)**2 + (Y-Y0)**2) >= 0.075 ).
+
+test(full_table_throws_location_occupied,
+     throws(plan_failure(location_occupied, _))) :-
+    kitchen,
+    litter_table,
+    designator_solution(some(location, [on(table), for(cooking_pot_1)]), _).
+
+test(location_near_closest_first, true(D < 0.1)) :-
+    kitchen,
+    designator_solution(some(location, [on(table), near([3.0, 1.4])]), P), !,
+    location_distance(P, [3.0, 1.4], D).
+
+test(location_in_container, true(Z =:= 0.5)) :-
+    kitchen,
+    designator_solution(some(location, [in(cupboard), for(cup_1)]), [_, _, Z]), !.
+
+test(worktop_spot_avoids_sink_and_hot_plate, true(\+ member(P, Bad))) :-
+    kitchen,
+    findall(P0, designator_solution(some(location, [on(worktop)]), P0), Ps),
+    member(P, Ps),
+    findall(Q, ( member(Q, Ps), Q = [X, _, _], ( abs(X - 1.4) < 0.25 ; abs(X - 2.7) < 0.15 ) ), Bad),
+    !.
+
+test(standing_for_table, true(L >= 3)) :-
+    kitchen,
+    findall(P, designator_solution(some(location, [standing_for(table)]), P), Ps),
+    length(Ps, L).
+
+% ---------------------------------------------------------------- hands
+
+test(free_hands_for_a_cup, Hs == [left, right]) :-
+    kitchen,
+    findall(H, designator_solution(some(hand, [hand_free, gripable_with(cup_1)]), H), Hs).
+
+test(hand_on_the_objects_side_first, H == right) :-
+    kitchen,
+    robot_state_update(_{time: 1.0, base: [4.0, 3.0, 1.5708]}),   % facing the cupboard
+    designator_solution(some(hand, [hand_free, gripable_with(cup_2)]), H), !.
+
+test(both_hands_for_the_pot, Hs == [both]) :-
+    kitchen,
+    findall(H, designator_solution(some(hand, [hand_free, gripable_with(cooking_pot_1)]), H), Hs).
+
+test(busy_hand_not_free, Hs == [right]) :-
+    kitchen,
+    belief_holding(left, fork_1),
+    findall(H, designator_solution(some(hand, [hand_free, gripable_with(cup_1)]), H), Hs).
+
+test(not_a_hand, Hs == [right]) :-
+    kitchen,
+    findall(H, designator_solution(some(hand, [hand_free, gripable_with(cup_1), not(left)]), H), Hs).
+
+test(no_free_hand_for_the_pot, fail) :-
+    kitchen,
+    belief_holding(left, fork_1),
+    designator_solution(some(hand, [hand_free, gripable_with(cooking_pot_1)]), _).
+
+% ---------------------------------------------------------------- trajectories
+
+test(trajectory_unchecked_without_oracle, true(C-H-G == false-right-side)) :-
+    kitchen,
+    designator_solution(some(trajectory, [collision_free, gripable_at(cup_1),
+                                          reachable_with(right)]), T), !,
+    get_dict(checked, T, C),
+    get_dict(hand, T, H),
+    get_dict(grasp, T, G).
+
+test(trajectory_points, true(Ok)) :-
+    kitchen,
+    designator_solution(some(trajectory, [gripable_at(cup_1), reachable_with(left),
+                                          grasp(top)]), T), !,
+    get_dict(grip, T, [X, Y, Z]),
+    get_dict(approach, T, [_, _, AZ]),
+    get_dict(lift, T, [_, _, LZ]),
+    Ok = ( X =:= 4.3, Y =:= 3.57, Z > 0.95, AZ > Z, LZ > Z ).
+
+test(two_handed_trajectory, true(H == both)) :-
+    kitchen,
+    designator_solution(some(trajectory, [gripable_at(cooking_pot_1)]), T), !,
+    get_dict(hand, T, H),
+    get_dict(left_grip, T, [LX, _, _]),
+    get_dict(right_grip, T, [RX, _, _]),
+    LX < RX.
+
+test(trajectory_of_hand_designator, true(H == left)) :-
+    kitchen,
+    designator_solution(some(trajectory, [gripable_at(cup_1),
+        reachable_with(some(hand, [hand_free, gripable_with(cup_1)]))]), T), !,
+    get_dict(hand, T, H).
+
+litter_table :-
+    findall(P,
+            ( between(0, 12, I), between(0, 8, J),
+              X is 1.95 + I*0.1, Y is 0.75 + J*0.09,
+              percept(glass, [X, Y, 0.80, 0.0], _{}, P)
+            ),
+            Ps),
+    belief_percepts(Ps, 2.0, _).
+
+:- end_tests(designators).

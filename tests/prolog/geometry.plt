@@ -1,0 +1,81 @@
+:- use_module(library(plunit)).
+
+:- begin_tests(geometry, [cleanup((geometry_disconnect, kb_reset))]).
+
+percept(Type, Pose, Props, _{type: Type, pose: Pose, properties: Props, name: none}).
+
+% A Python oracle built here through janus: reachable only for x < 3.0, and the left
+% arm never; no collision_free method, so that question stays unknown.
+connect_oracle :-
+    py_call(builtins:eval("lambda arm, x, y, z, grasp: arm == 'right' and x < 3.0", py{}), R),
+    py_call(builtins:eval("lambda x, y: y > 0.3", py{}), F),
+    py_call(types:'SimpleNamespace'(reachable=R, base_pose_free=F), O),
+    geometry_connect(O).
+
+test(unknown_without_oracle, A == unknown) :-
+    geometry_disconnect,
+    geometric_property(reachable(left, [1.0, 1.0, 1.0], top), A).
+
+test(oracle_answers, As == [true, false, false]) :-
+    connect_oracle,
+    geometric_property(reachable(right, [2.0, 1.0, 1.0], top), A1),
+    geometric_property(reachable(right, [3.5, 1.0, 1.0], top), A2),
+    geometric_property(reachable(left, [2.0, 1.0, 1.0], top), A3),
+    geometry_disconnect,
+    As = [A1, A2, A3].
+
+test(missing_method_is_unknown, A == unknown) :-
+    connect_oracle,
+    geometric_property(visible([1.0, 1.0, 1.0]), A),
+    geometry_disconnect.
+
+test(bad_query, [throws(error(domain_error(geometric_query, fly), _))]) :-
+    geometric_property(fly, _).
+
+test(unreachable_trajectory_rejected, Hands == [right]) :-
+    kb_reset,
+    percept(cup, [2.5, 1.0, 0.78, 0.0], _{}, P),
+    belief_percepts([P], 1.0, _),
+    connect_oracle,
+    findall(H, ( designator_solution(some(trajectory, [gripable_at(cup_1)]), T),
+                 get_dict(hand, T, H) ), Hands0),
+    sort(Hands0, Hands),
+    geometry_disconnect.
+
+test(checked_true_when_oracle_says_so, C == true) :-
+    kb_reset,
+    percept(cup, [2.5, 1.0, 0.78, 0.0], _{}, P),
+    belief_percepts([P], 1.0, _),
+    connect_oracle,
+    designator_solution(some(trajectory, [gripable_at(cup_1), reachable_with(right)]), T), !,
+    get_dict(checked, T, C),
+    geometry_disconnect.
+
+test(collision_question_unknown_marks_unchecked, C == false) :-
+    kb_reset,
+    percept(cup, [2.5, 1.0, 0.78, 0.0], _{}, P),
+    belief_percepts([P], 1.0, _),
+    connect_oracle,
+    designator_solution(some(trajectory, [collision_free, gripable_at(cup_1),
+                                          reachable_with(right)]), T), !,
+    get_dict(checked, T, C),
+    geometry_disconnect.
+
+test(out_of_reach_cup_has_no_trajectory, fail) :-
+    kb_reset,
+    percept(cup, [3.05, 1.0, 0.78, 0.0], _{}, P),
+    belief_percepts([P], 1.0, _),
+    connect_oracle,
+    call_cleanup(designator_solution(some(trajectory, [gripable_at(cup_1)]), _),
+                 geometry_disconnect).
+
+test(location_rejected_when_unreachable, true(X < 3.0)) :-
+    kb_reset,
+    connect_oracle,
+    call_cleanup(( designator_solution(some(location, [on(table), near([3.1, 1.1]),
+                                                      reachable_with(right)]), [X, _, _]),
+                   !
+                 ),
+                 geometry_disconnect).
+
+:- end_tests(geometry).

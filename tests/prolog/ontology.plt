@@ -1,0 +1,108 @@
+:- use_module(library(plunit)).
+
+:- begin_tests(ontology).
+
+fresh :-
+    kb_reset.
+
+percept(Type, Pose, Props, _{type: Type, pose: Pose, properties: Props, name: none}).
+
+test(subclass_reflexive) :-
+    subclass_of(cup, cup).
+
+test(subclass_transitive, Supers == [cup, dishes, entity, object]) :-
+    setof(S, subclass_of(cup, S), Supers).
+
+test(subclasses_of_cutlery, Subs == [cutlery, fork, knife, spoon]) :-
+    setof(S, subclass_of(S, cutlery), Subs).
+
+test(not_a_subclass, fail) :-
+    subclass_of(fork, dishes).
+
+test(cup_holds_liquid, V == true) :-
+    class_property(cup, contain_liquid, V).
+
+test(plate_inherits_no_liquid, V == false) :-
+    class_property(plate, contain_liquid, V).
+
+test(colander_overrides_nothing_holds_liquid, V == false) :-
+    class_property(colander, contain_liquid, V).
+
+test(inherited_material, M == steel) :-
+    class_property(fork, material, M).
+
+test(one_value_per_key, Vs == [pinch]) :-
+    findall(V, class_property(plate, grasp, V), Vs).
+
+test(pot_needs_both_hands, H == both) :-
+    class_property(cooking_pot, hands, H).
+
+test(drawer_slides, A == slide) :-
+    class_property(drawer, articulation, A).
+
+test(liquid_containers, Cs == [bowl, cooking_pot, cup, glass, sink]) :-
+    setof(C, ( class_property(C, contain_liquid, true), \+ ontology:is_a(_, C) ), Cs).
+
+test(clean_counts_as_unused) :-
+    status_satisfies(clean, unused).
+
+test(dirty_is_not_unused, fail) :-
+    status_satisfies(dirty, unused).
+
+test(furniture_is_an_instance, nondet) :-
+    instance_of(cupboard, furniture).
+
+test(person_is_an_instance, nondet) :-
+    instance_of(alice, person).
+
+test(believed_object_is_an_instance, true(Classes == [cup, dishes, entity, object])) :-
+    fresh,
+    percept(cup, [2.5, 1.0, 0.78, 0.0], _{colour: red}, P),
+    belief_percepts([P], 1.0, [Cup]),
+    setof(C, instance_of(Cup, C), Classes).
+
+test(object_property_perceived_over_class, [nondet, true(C-M == red-ceramic)]) :-
+    fresh,
+    percept(cup, [2.5, 1.0, 0.78, 0.0], _{colour: red}, P),
+    belief_percepts([P], 1.0, [Cup]),
+    object_property(Cup, colour, C),
+    object_property(Cup, material, M).
+
+% A new kind of thing is clauses alone: a mug is a cup, a saucepan is cookware that
+% holds liquid; designators asking by function find them.
+test(new_kind_found_by_function,
+     [ setup(add_kinds),
+       cleanup(remove_kinds),
+       true(Found == [saucepan_1, mug_1])
+     ]) :-
+    fresh,
+    percept(mug, [2.3, 1.0, 0.79, 0.0], _{status: clean}, P1),
+    percept(saucepan, [2.0, 3.5, 0.98, 0.0], _{status: clean}, P2),
+    percept(colander, [2.4, 3.5, 0.95, 0.0], _{status: clean}, P3),
+    belief_percepts([P1, P2, P3], 2.0, _),
+    findall(O, ( designator_solution(some(entity, [can(contain_liquid)]), O),
+                 object_type(O, _) ), Found).
+
+test(new_kind_inherits, [setup(add_kinds), cleanup(remove_kinds), true(V-S == true-cupboard)]) :-
+    class_property(mug, contain_liquid, V),
+    storage_place(mug, S).
+
+test(new_kind_is_a_cup_for_designators,
+     [setup(add_kinds), cleanup(remove_kinds), nondet, true(Mug == mug_1)]) :-
+    fresh,
+    percept(mug, [2.3, 1.0, 0.79, 0.0], _{status: clean}, P),
+    belief_percepts([P], 1.0, _),
+    designator_solution(some(entity, [type(cup), status(clean)]), Mug).
+
+add_kinds :-
+    assertz(ontology:is_a(mug, cup)),
+    assertz(ontology:is_a(saucepan, cookware)),
+    assertz(ontology:has(saucepan, contain_liquid, true)).
+
+remove_kinds :-
+    retractall(ontology:is_a(mug, _)),
+    retractall(ontology:is_a(saucepan, _)),
+    retractall(ontology:has(saucepan, _, _)),
+    kb_reset.
+
+:- end_tests(ontology).

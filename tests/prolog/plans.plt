@@ -1,0 +1,66 @@
+:- use_module(library(plunit)).
+:- use_module('../../prolog/plans').
+:- use_module('../../prolog/executive').
+
+:- begin_tests(plans).
+
+test(plan_library_is_well_formed) :-
+    plan_check.
+
+test(picked_up_has_figure_4_slots, [nondet, true(Prepare == [enclosing_entity_opened])]) :-
+    plan_slot(entity_picked_up, prepare, P),
+    findall(N, (member(G, P), functor(G, N, _)), Prepare).
+
+test(picked_up_recovers_its_failures, [nondet, true(Kinds == [entity_lost, grip_failure])]) :-
+    plan_slot(entity_picked_up, recover, Kinds).
+
+test(lift_monitors_entity_lost, [nondet, true(Kind == entity_lost)]) :-
+    plan_slot(entity_lifted, monitor, [Kind-_|_]).
+
+test(subgoals_of_pick_up, true(Subs == [enclosing_entity_opened, entity_closed, entity_gripped,
+                                        entity_lifted, perceive, robot_at_pose_with_end_vel])) :-
+    findall(S, subgoal_of(entity_picked_up, S), Subs).
+
+test(set_the_table_hierarchy_is_deep, true(Depth >= 7)) :-
+    hierarchy_depth(set_the_table, [], Depth).
+
+test(levels_of_abstraction, true(Levels == [activity, basic_goal, basic_manipulation, higher_level])) :-
+    setof(L, N^goal_level(N, L), Levels).
+
+test(basic_goal_plan, true(X =:= 1.0)) :-
+    goal_plan(robot_turned(0.5), with_failure_handling(seq([perform(base_turn, _)]), _)),
+    goal_plan(robot_at_pose([1.0, 2.0, 0.0]), with_failure_handling(seq([perform(base_navigate, Params)]), _)),
+    get_dict(x, Params, X).
+
+test(unknown_goal, throws(error(existence_error(plan, fly_to_the_moon), _))) :-
+    goal_plan(fly_to_the_moon, _).
+
+test(plan_dict_of_a_plan, true(Op == with_failure_handling)) :-
+    goal_plan(arms_idle, P),
+    plan_dict(P, D),
+    get_dict(op, D, Op).
+
+test(malformed_control_structure, throws(error(domain_error(control_structure, dance(x)), _))) :-
+    plan_dict(seq([dance(x)]), _).
+
+test(bad_plan_clause_names_file_and_line, [ setup(load_bad_plan(File)),
+                                            cleanup(unload_file(File)),
+                                            throws(error(plan_error(juggle(_), File:3, _), _)) ]) :-
+    plan_check.
+
+:- end_tests(plans).
+
+hierarchy_depth(Goal, Path, Depth) :-
+    (   memberchk(Goal, Path)
+    ->  Depth = 0
+    ;   aggregate_all(max(D), ( subgoal_of(Goal, Sub), hierarchy_depth(Sub, [Goal|Path], D) ), Max)
+    ->  Depth is Max + 1
+    ;   Depth = 1
+    ).
+
+load_bad_plan(File) :-
+    tmp_file_stream(text, File, Out),
+    format(Out, ":- multifile plans:plan/2.~n~n", []),
+    format(Out, "plans:plan(juggle(X), plan{level: basic_manipulation, inputs: [ball-X], subgoals: seq([spin(X)])}).~n", []),
+    close(Out),
+    load_files(File, [module(user)]).

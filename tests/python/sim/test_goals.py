@@ -1,0 +1,130 @@
+"""Every basic goal: one success and one failure, in one kitchen built for the module."""
+from __future__ import annotations
+
+import math
+
+import pybullet as p
+import pytest
+
+from conftest import run
+from sim import GoalStatus, Sim
+from sim.bodies import box
+
+CUP_AT = (2.62, 3.6, 0.922)
+
+
+@pytest.fixture(scope="module")
+def sim():
+    world = Sim(seed=1)
+    world.add_object("cup_test", "cup", CUP_AT, -math.pi / 2, "red")
+    world.step(240)
+    yield world
+    world.close()
+
+
+def test_navigate_with_orientation(sim):
+    h = run(sim, "base_navigate", {"x": 2.6, "y": 2.95, "yaw": math.pi / 2})
+    assert h.status is GoalStatus.SUCCEEDED, h.failure
+    x, y, yaw = sim.robot.state().base
+    assert math.dist((x, y), (2.6, 2.95)) < 0.01 and abs(yaw - math.pi / 2) < 0.02
+
+
+def test_navigate_into_table_is_unreachable(sim):
+    h = run(sim, "base_navigate", {"x": 2.5, "y": 1.1})
+    assert h.failure is not None and h.failure.kind == "location_unreachable"
+
+
+def test_arm_pose_out_of_reach(sim):
+    h = run(sim, "arm_pose", {"arm": "left", "position": [0.3, 0.3, 0.5], "grasp": "top"})
+    assert h.failure is not None and h.failure.kind == "location_unreachable"
+
+
+def test_arm_joints_limits_and_idle(sim):
+    h = run(sim, "arm_joints", {"arm": "left", "angles": [9.0] * 7})
+    assert h.failure.kind == "location_unreachable"
+    h = run(sim, "arm_joints", {"arm": "left", "angles": "idle"})
+    assert h.status is GoalStatus.SUCCEEDED, h.failure
+
+
+def test_grasp_miss_reports_touch(sim):
+    assert run(sim, "gripper", {"hand": "left", "position": 0.1, "velocity": 0.1}).status is GoalStatus.SUCCEEDED
+    h = run(sim, "gripper", {"hand": "left", "position": 0.0, "velocity": 0.05})
+    assert h.failure.kind == "grip_failure"
+    assert h.failure.detail["touch"] == [False, False]
+
+
+def test_cup_lifted_off_worktop_stays_in_hand(sim):
+    z = CUP_AT[2] + 0.05
+    assert run(sim, "gripper", {"hand": "right", "position": 0.11, "velocity": 0.1}).status is GoalStatus.SUCCEEDED
+    h = run(sim, "arm_pose", {"arm": "right", "position": [2.62, 3.48, z], "grasp": "side"})
+    assert h.status is GoalStatus.SUCCEEDED, h.failure
+    h = run(sim, "arm_pose", {"arm": "right", "position": [2.62, 3.6, z], "grasp": "side", "planned": False})
+    assert h.status is GoalStatus.SUCCEEDED, h.failure
+    h = run(sim, "gripper", {"hand": "right", "position": 0.0, "velocity": 0.05})
+    assert h.status is GoalStatus.SUCCEEDED and h.result["touch"] == [True, True] and h.result["holding"]
+    h = run(sim, "arm_pose", {"arm": "right", "position": [2.62, 3.55, z + 0.15], "grasp": "side"})
+    assert h.status is GoalStatus.SUCCEEDED, h.failure
+    sim.step(240)
+    cup = p.getBasePositionAndOrientation(sim.object_named("cup_test").body, physicsClientId=sim.client)[0]
+    assert cup[2] > CUP_AT[2] + 0.1
+    assert sim.robot.state().touch["right"] == (True, True)
+
+
+def test_busy_arm_is_unavailable(sim):
+    wrist = sim.robot.state().joints["right"][-1]
+    first = sim.robot.start("wrist_turn", {"arm": "right", "angle": wrist + 0.5})
+    second = sim.robot.start("arm_joints", {"arm": "right", "angles": "idle"})
+    assert second.failure.kind == "hand_unavailable"
+    sim.run_until_done(first)
+    assert first.status is GoalStatus.SUCCEEDED, first.failure
+    assert sim.robot.state().joints["right"][-1] == pytest.approx(wrist + 0.5, abs=0.03)
+    assert run(sim, "wrist_turn", {"arm": "right", "angle": wrist}).status is GoalStatus.SUCCEEDED
+
+
+def test_wrist_turn_limits(sim):
+    assert run(sim, "wrist_turn", {"arm": "right", "angle": 7.0}).failure.kind == "location_unreachable"
+
+
+def test_release_drops_the_cup(sim):
+    h = run(sim, "gripper", {"hand": "right", "position": 0.1, "velocity": 0.1})
+    assert h.status is GoalStatus.SUCCEEDED
+    sim.step(360)
+    cup = p.getBasePositionAndOrientation(sim.object_named("cup_test").body, physicsClientId=sim.client)[0]
+    assert cup[2] < CUP_AT[2] + 0.02
+    assert sim.robot.state().touch["right"] == (False, False)
+
+
+def test_base_turn_and_blocked_turn(sim):
+    h = run(sim, "arm_pose", {"arm": "left", "position": [2.52, 3.55, 1.02], "grasp": "side"})
+    assert h.status is GoalStatus.SUCCEEDED, h.failure
+    hand = sim.robot.model.grasp_pose("left").position
+    sim.builder.build((hand[0] - 0.15, hand[1] - 0.05, hand[2]), 0.0, [box((0.06, 0.3, 0.2), (0.0, 0.0, 0.0))])
+    h = run(sim, "base_turn", {"angle": math.pi / 2 + 1.0, "max_vel": 1.0})
+    assert h.failure.kind == "navigation_blocked"
+    assert run(sim, "arm_joints", {"arm": "left", "angles": "idle"}).status is GoalStatus.SUCCEEDED
+    h = run(sim, "base_navigate", {"x": 2.5, "y": 2.4})
+    assert h.status is GoalStatus.SUCCEEDED, h.failure
+    h = run(sim, "base_turn", {"angle": -1.0, "max_vel": 1.0})
+    assert h.status is GoalStatus.SUCCEEDED and abs(sim.robot.state().base.yaw + 1.0) < 0.01
+
+
+def test_navigate_end_velocity_and_waypoints(sim):
+    h = sim.robot.start("base_navigate", {"x": 3.2, "y": 2.3, "waypoints": [[2.9, 2.0]], "end_vel": 0.2})
+    sim.run_until_done(h)
+    assert h.status is GoalStatus.SUCCEEDED
+    assert sim.robot.state().base_moving
+    sim.step(240)
+    assert math.dist(sim.robot.state().base[:2], (3.2, 2.3)) < 0.01 and not sim.robot.state().base_moving
+
+
+def test_camera(sim):
+    h = run(sim, "camera", {"pan": 0.5, "tilt": 0.4, "zoom": 2.0})
+    assert h.status is GoalStatus.SUCCEEDED
+    assert abs(sim.robot.state().camera.pan - 0.5) < 0.02 and sim.robot.state().camera.zoom == pytest.approx(2.0)
+    assert run(sim, "camera", {"tilt": 3.0}).failure.kind == "location_unreachable"
+    run(sim, "camera", {"pan": 0.0, "tilt": 0.0, "zoom": 1.0})
+
+
+def test_unknown_goal_raises(sim):
+    with pytest.raises(ValueError, match="unknown basic goal"):
+        sim.robot.start("fly", {})
