@@ -9,7 +9,8 @@
 :- use_module(library(lists), [numlist/3]).
 :- use_module(library(apply), [maplist/3]).
 :- use_module(semantic_map, [furniture/2, furniture_pose/2, furniture_size/2, hinge/2,
-                             door_of/2, articulation/3, furniture_world/5]).
+                             door_of/2, articulation/3, furniture_world/5,
+                             container_region/4]).
 :- use_module(beliefs, [part_state/3]).
 
 /** <module> Geometry of doors and drawers: handles, paths, where to stand
@@ -88,7 +89,8 @@ drawer_handle(Drawer, Opening, X, Y, Z) :-
     drawer_height(Drawer, Z).
 
 drawer_height(Drawer, Z) :-
-    (   semantic_map:furniture_height(Drawer, Z0) -> Z = Z0 ; Z = 0.72 ).
+    container_region(Drawer, 0, Bottom, Top),
+    Z is (Bottom + Top)/2.
 
 %!  handle_normal(+Part, +Opening, -Normal) is det.
 %
@@ -105,8 +107,9 @@ handle_normal(Part, Opening, [NX, NY]) :-
 
 %!  articulation_waypoints(+Part, +Target, -Points) is det.
 %
-%   The handle's positions from the believed opening to the Target opening, in steps
-%   small enough for the hand to follow the hinge's arc or the drawer's slide.
+%   The handle's positions and facing yaws ([X, Y, Z, Yaw]) from the believed opening to
+%   the Target opening, in steps small enough for the hand to follow the hinge's arc or
+%   the drawer's slide.
 
 articulation_waypoints(Part, Target, Points) :-
     articulation_opening(Part, From),
@@ -114,7 +117,15 @@ articulation_waypoints(Part, Target, Points) :-
     (   articulation(Part, revolute, _) -> path_step_angle(Step) ; path_step_distance(Step) ),
     N is max(1, ceiling(abs(To - From)/Step)),
     numlist(1, N, Is),
-    maplist([I, P]>>( O is From + (To - From)*I/N, handle_position(Part, O, P) ), Is, Points).
+    maplist(waypoint(Part, From, To, N), Is, Points).
+
+%   A waypoint is [X, Y, Z, Yaw]: the handle's position, and the yaw that faces the
+%   handle's face at that opening, so that the hand turns with a door.
+waypoint(Part, From, To, N, I, [X, Y, Z, Yaw]) :-
+    Opening is From + (To - From)*I/N,
+    handle_position(Part, Opening, [X, Y, Z]),
+    handle_normal(Part, Opening, [NX, NY]),
+    Yaw is atan2(-NY, -NX).
 
 %!  articulation_working_pose(+Part, +Target, -Pose) is det.
 %

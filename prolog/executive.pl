@@ -1,7 +1,7 @@
 :- module(executive,
           [ executive_plan/2,           % +GoalText, -PlanDict
             executive_holds/1,          % +GoalText
-            executive_achieved/1,       % +GoalText
+            executive_outcome/4,        % +GoalText, +TaskId, +Outcome, +Time
             executive_postcondition/2,  % +GoalText, -Result
             executive_recovery/4,       % +GoalText, +Failure, +Attempt, -DecisionDict
             executive_tell/1,           % +FactText
@@ -39,7 +39,7 @@ or an atom, with believed/1 holding its query as text.
 */
 
 goal_term(Text, Goal) :-
-    must_be(string, Text),
+    must_be(text, Text),
     term_string(Goal, Text).
 
 goal_text(Goal, Text) :-
@@ -79,14 +79,14 @@ executive_holds(Text) :-
     goal_term(Text, Goal),
     goal_holds(Goal).
 
-%!  executive_achieved(+GoalText) is det.
+%!  executive_outcome(+GoalText, +TaskId, +Outcome, +Time) is det.
 %
-%   Records that the goal's plan succeeded.
+%   Records how the goal's task ended: succeeded, failed or skipped.
 
-executive_achieved(Text) :-
+executive_outcome(Text, Id, Outcome, Time) :-
     goal_term(Text, Goal),
     goal_text(Goal, G),
-    goal_outcome_report(_{goal: G, status: succeeded}).
+    goal_outcome_report(_{id: Id, goal: G, outcome: Outcome, time: Time}).
 
 %!  executive_postcondition(+GoalText, -Result) is det.
 %
@@ -139,6 +139,7 @@ tellable(belief_holding(_, _)).
 tellable(belief_released(_)).
 tellable(belief_placed(_, _)).
 tellable(object_moved(_)).
+tellable(entity_released(_)).
 
 tell_fact(belief_holding(Hand, Entity)) :-
     heuristics:entity_object(Entity, Object),
@@ -148,6 +149,12 @@ tell_fact(belief_released(Hand)) :-
 tell_fact(belief_placed(Entity, _Point)) :-
     heuristics:entity_object(Entity, Object),
     object_moved(Object).
+tell_fact(entity_released(Entity)) :-
+    (   designator_reference(Entity, Object),
+        hand_holding(Hand, Object)
+    ->  belief_released(Hand)
+    ;   true
+    ).
 tell_fact(object_moved(Entity)) :-
     (   designator_reference(Entity, Object)
     ->  object_moved(Object)
@@ -276,7 +283,7 @@ condition_dict(C, _) :-
 %   @error syntax_error(_) if QueryText does not parse.
 
 executive_query(Text, Limit, Solutions) :-
-    must_be(string, Text),
+    must_be(text, Text),
     must_be(positive_integer, Limit),
     term_string(Query, Text, [variable_names(Bindings)]),
     findall(Dict,

@@ -82,6 +82,17 @@ gripping_end_velocity(_Entity, 0.0).
 one_hand(Hand) :-
     Hand \== both.
 
+%!  grasp_parts(+Grasp, -Type, -Yaw) is det.
+%
+%   A grasp term (top, side or grasp(Type, Yaw)) as the robot interface's grasp type
+%   and yaw (null: the interface's default, the base's heading).
+
+grasp_parts(grasp(Type, Yaw), Type, Yaw) :- !.
+grasp_parts(Type, Type, null).
+
+two_grasps(Left-Right, Left, Right) :- !.
+two_grasps(Grasp, Grasp, Grasp).
+
 % ---------------------------------------------------------------------------------------
 % Designators and entities
 
@@ -121,22 +132,25 @@ entity_container(Entity, Container) :-
     ;   Container = none
     ).
 
-container_open_or_none(none) :- !.
+%   A place with no door or drawer, such as a table, counts as open and as closed.
 container_open_or_none(Container) :-
-    container_part(Container, Part),
-    articulation_believed_at(Part, open).
+    (   container_part(Container, Part)
+    ->  articulation_believed_at(Part, open)
+    ;   true
+    ).
 
-container_closed_or_none(none) :- !.
 container_closed_or_none(Container) :-
-    container_part(Container, Part),
-    articulation_believed_at(Part, closed).
+    (   container_part(Container, Part)
+    ->  articulation_believed_at(Part, closed)
+    ;   true
+    ).
 
-%   container_part(?Container, ?Part): the articulated part that opens Container.
-container_part(Container, Part) :-
-    part_of(Part, Container),
-    articulation(Part, _, _), !.
-container_part(Part, Part) :-
-    articulation(Part, _, _).
+%   container_part(?Container, ?Part): the articulated part that opens Container: the
+%   door of a cupboard or dishwasher, or the drawer itself.
+container_part(Container, Door) :-
+    door_of(Door, Container), !.
+container_part(Drawer, Drawer) :-
+    furniture(Drawer, drawer).
 
 articulation_believed_at(Part, Position) :-
     part_state(Part, state, State),
@@ -290,7 +304,9 @@ grip_trajectory(Entity, Hand, Approach, Grip, Grasp) :-
     (   designator_solution(some(trajectory, [collision_free, gripable_at(Object), reachable_with(Hand)]), T)
     ->  get_dict(approach, T, Approach),
         get_dict(grip, T, Grip),
-        get_dict(grasp, T, Grasp),
+        get_dict(grasp, T, Type),
+        get_dict(yaw, T, Yaw),
+        Grasp = grasp(Type, Yaw),
         record_grip(Object, Hand, Grasp, Grip)
     ;   throw_failure(location_unreachable, _{entity: Object, hand: Hand})
     ).
@@ -310,14 +326,17 @@ grip_height(Object, _Grasp, Height) :-
 object_height(Object, H) :-
     (   object_property(Object, size, [_, _, H0]) -> H = H0 ; H = 0.1 ).
 
-two_hand_grip(Entity, LeftApproach, RightApproach, LeftGrip, RightGrip) :-
+two_hand_grip(Entity, LeftApproach, RightApproach, LeftGrip, RightGrip, Grasps) :-
     entity_object(Entity, Object),
     (   designator_solution(some(trajectory, [collision_free, gripable_at(Object), reachable_with(both)]), T)
     ->  get_dict(left_approach, T, LeftApproach),
         get_dict(right_approach, T, RightApproach),
         get_dict(left_grip, T, LeftGrip),
         get_dict(right_grip, T, RightGrip),
-        record_grip(Object, both, side, LeftGrip)
+        get_dict(left_yaw, T, LeftYaw),
+        get_dict(right_yaw, T, RightYaw),
+        Grasps = grasp(side, LeftYaw)-grasp(side, RightYaw),
+        record_grip(Object, both, Grasps, LeftGrip)
     ;   throw_failure(location_unreachable, _{entity: Object, hand: both})
     ).
 
@@ -328,7 +347,9 @@ lift_position(Entity, Hand, [X, Y, Z], Grasp) :-
     Z is Z0 + H,
     held_grasp(Object, Hand, Grasp).
 
-two_hand_lift(_Entity, [LX, LY, LZ], [RX, RY, RZ]) :-
+two_hand_lift(Entity, [LX, LY, LZ], [RX, RY, RZ], Grasps) :-
+    entity_object(Entity, Object),
+    held_grasp(Object, both, Grasps),
     hand_position(left, [LX, LY, LZ0]),
     hand_position(right, [RX, RY, RZ0]),
     robot_parameter(lift_height, H),
@@ -345,8 +366,9 @@ drop_trajectory(Entity, Hand, [X, Y, Z], [X, Y, ZA], [X, Y, ZP], Grasp) :-
     ZP is Z + GH + 0.005,
     ZA is ZP + AH.
 
-two_hand_drop(Entity, [X, Y, Z], LA, RA, L, R) :-
+two_hand_drop(Entity, [X, Y, Z], LA, RA, L, R, Grasps) :-
     entity_object(Entity, Object),
+    held_grasp(Object, both, Grasps),
     hand_position(left, [LX0, LY0, LZ0]),
     hand_position(right, [RX0, RY0, RZ0]),
     object_pose(Object, [OX, OY, OZ|_]),
@@ -358,11 +380,12 @@ two_hand_drop(Entity, [X, Y, Z], LA, RA, L, R) :-
     LZA is LZ + AH, RZA is RZ + AH,
     L = [LX, LY, LZ], R = [RX, RY, RZ], LA = [LX, LY, LZA], RA = [RX, RY, RZA].
 
-retreat_position(Hand, [X, Y, Z], Grasp) :-
+retreat_position(Hand, Entity, [X, Y, Z], Grasp) :-
+    entity_object(Entity, Object),
     hand_position(Hand, [X, Y, Z0]),
     robot_parameter(approach_height, AH),
     Z is Z0 + AH,
-    Grasp = top.
+    held_grasp(Object, Hand, Grasp).
 
 % ---------------------------------------------------------------------------------------
 % Locations
@@ -403,17 +426,25 @@ location_free([X, Y, Z], Entity) :-
 articulation_hand(Part, Hand) :-
     (   hinge(Part, left) -> Hand = left ; Hand = right ).
 
-handle_grip(Part, _Hand, [AX, AY, HZ], [HX, HY, HZ], side) :-
+handle_grip(Part, _Hand, [AX, AY, HZ], [HX, HY, HZ], grasp(side, Yaw)) :-
     articulation_opening(Part, Opening),
     handle_position(Part, Opening, [HX, HY, HZ]),
     handle_normal(Part, Opening, [NX, NY]),
     robot_parameter(approach_height, A),
     AX is HX + NX*A,
-    AY is HY + NY*A.
+    AY is HY + NY*A,
+    Yaw is atan2(-NY, -NX).
 
-articulation_path(Part, Target, Via, End) :-
+%   articulation_path(+Part, +Target, -Via, -End): End is the last waypoint's position;
+%   Via the waypoints before it, and End's yaw is the grasp the hand ends in.
+articulation_path(Part, Target, Via, [X, Y, Z]) :-
     articulation_waypoints(Part, Target, Points),
-    append(Via, [End], Points), !.
+    append(Via, [[X, Y, Z, _]], Points), !.
+
+articulation_end_yaw(Part, Target, Yaw) :-
+    articulation_target(Part, Target, Opening),
+    handle_normal(Part, Opening, [NX, NY]),
+    Yaw is atan2(-NY, -NX).
 
 door_working_pose(Part, Pose) :-
     articulation_working_pose(Part, any, Pose).

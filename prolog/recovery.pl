@@ -39,10 +39,12 @@ recovery_rule(entity_put_down, navigation_blocked, 2, retry(seq([]))).
 recovery_rule(entity_transported, grip_failure, 1,
               retry(seq([achieve(gripper_dried(left)), achieve(gripper_dried(right))]))).
 recovery_rule(entity_transported, entity_lost, 1,
-              retry(seq([achieve(arms_idle),
+              retry(seq([tell(entity_released(goal_arg(1))),
+                         achieve(arms_idle),
                          tell(object_moved(goal_arg(1))),
                          achieve(entity_perceived(goal_arg(1)))]))).
-recovery_rule(entity_placed_at_location, entity_lost, 1, retry(seq([]))).
+recovery_rule(entity_placed_at_location, entity_lost, 1,
+              retry(seq([tell(entity_released(goal_arg(1))), achieve(arms_idle)]))).
 recovery_rule(articulation_at_pos, container_stuck, 2,
               retry(seq([achieve(hand_not_gripping_with_end_vel(right, 0.05)),
                          achieve(arm_at_idle_pose(right))]))).
@@ -61,7 +63,9 @@ recovery_decision(Goal, Failure, Attempt, Decision) :-
     must_be(positive_integer, Attempt),
     get_dict(kind, Failure, Kind0),
     atom_string(Kind, Kind0),
-    beliefs:failure_report(Failure.put(_{goal_term: Goal, attempt: Attempt})),
+    format(string(GoalText), "~q", [Goal]),
+    failure_context(Failure, Attempt, Context),
+    beliefs:failure_report(Failure.put(_{goal: GoalText, context: Context})),
     functor(Goal, Name, _),
     (   recovery_rule(Name, Kind, Budget, Recovery0),
         Attempt =< Budget
@@ -69,11 +73,21 @@ recovery_decision(Goal, Failure, Attempt, Decision) :-
     ;   Decision = propagate(seq([]))
     ).
 
+failure_context(Failure, Attempt, Context) :-
+    (   get_dict(parameters, Failure, P), is_dict(P) -> true ; P = _{} ),
+    (   get_dict(goal, Failure, Origin) -> true ; Origin = "" ),
+    Context = P.put(_{attempt: Attempt, origin: Origin}).
+
 bind_goal_args(goal_arg(N), Goal, Arg) :- !,
     arg(N, Goal, Arg).
 bind_goal_args(Term, Goal, Bound) :-
     compound(Term), !,
     Term =.. [F|Args],
-    maplist([A, B]>>bind_goal_args(A, Goal, B), Args, BoundArgs),
+    bind_all_goal_args(Args, Goal, BoundArgs),
     Bound =.. [F|BoundArgs].
 bind_goal_args(Term, _, Term).
+
+bind_all_goal_args([], _, []).
+bind_all_goal_args([A|As], Goal, [B|Bs]) :-
+    bind_goal_args(A, Goal, B),
+    bind_all_goal_args(As, Goal, Bs).

@@ -42,6 +42,9 @@ object is in or on).
 approach_far(0.20).
 approach_near(0.10).
 lift_height(0.10).
+top_grip_clearance(0.015).      % the grasp frame above the top of a thing gripped from above
+top_grip_reach(0.045).          % and above its bottom, so that the finger tips stop short
+                                % of what it stands on
 
 %!  trajectory_solution(+Properties, -Trajectory) is nondet.
 %
@@ -95,6 +98,44 @@ grasps(Props, Object, Grasps) :-
     ).
 
 trajectory(Object, Hand, Grasp, Trajectory, Arms) :-
+    trajectory_points(Object, Hand, Grasp, Trajectory0, Arms),
+    object_pose(Object, [_, _, _, ObjectYaw]),
+    approach_direction(Object, [DX, DY]),
+    (   object_property(Object, size, [SX, SY, _]) -> true ; SX = 0.08, SY = 0.08 ),
+    grasp_yaw(Grasp, ObjectYaw, [DX, DY], SX, SY, Yaw),
+    (   Hand == both
+    ->  LeftYaw is atan2(-DX, DY),           % each hand moves inwards from its side
+        RightYaw is atan2(DX, -DY),
+        Trajectory = Trajectory0.put(_{yaw: Yaw, left_yaw: LeftYaw, right_yaw: RightYaw})
+    ;   Trajectory = Trajectory0.put(yaw, Yaw)
+    ).
+
+%   grasp_yaw(+Grasp, +ObjectYaw, +Approach, +SX, +SY, -Yaw): the `yaw` of the robot
+%   interface's arm_pose, across which the fingers close. A side grasp faces along the
+%   approach; a top grasp of a long thing closes across its long axis, turned the way
+%   that is nearest the approach, so that the wrist does not twist further than needed.
+grasp_yaw(side, _, [DX, DY], _, _, Yaw) :- !,
+    Yaw is atan2(DY, DX).
+grasp_yaw(top, ObjectYaw, [DX, DY], SX, SY, Yaw) :-
+    Approach is atan2(DY, DX),
+    (   abs(SX - SY) < 0.02
+    ->  Yaw = Approach
+    ;   SX > SY
+    ->  nearest_half_turn(ObjectYaw, Approach, Yaw)
+    ;   Long is ObjectYaw + pi/2,
+        nearest_half_turn(Long, Approach, Yaw)
+    ).
+
+nearest_half_turn(Angle, Reference, Nearest) :-
+    D is atan2(sin(Angle - Reference), cos(Angle - Reference)),
+    (   abs(D) =< pi/2
+    ->  Nearest is Reference + D
+    ;   D > 0
+    ->  Nearest is Reference + D - pi
+    ;   Nearest is Reference + D + pi
+    ).
+
+trajectory_points(Object, Hand, Grasp, Trajectory, Arms) :-
     object_pose(Object, [X, Y, Z, _]),
     (   object_property(Object, size, [SX, SY, SZ])
     ->  true
@@ -154,7 +195,9 @@ top_points([X, Y, Z], Height, _{via: [Far], approach: Near, grip: Grip, lift: Li
     approach_far(F),
     approach_near(N),
     lift_height(L),
-    GZ is Z + Height/2,
+    top_grip_clearance(Clearance),
+    top_grip_reach(Reach),
+    GZ is max(Z + Height/2 + Clearance, Z - Height/2 + Reach),
     point([X, Y, GZ], Grip),
     FZ is GZ + F, point([X, Y, FZ], Far),
     NZ is GZ + N, point([X, Y, NZ], Near),

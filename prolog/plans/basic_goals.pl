@@ -32,25 +32,34 @@ plans:plan(robot_turned(Angle),
           description: "Turn the base on the spot to an angle."
         }).
 
+% A grasp is top or side, or grasp(Type, Yaw) with the yaw across which the fingers
+% close (python/sim/README.md).
 plans:plan(hand_at_pose(Hand, Position, Grasp),
     plan{ level: basic_goal,
           inputs: [hand-Hand, position-Position, grasp-Grasp],
-          subgoals: perform(arm_pose, _{arm: Hand, position: Position, grasp: Grasp, planned: true}),
+          heuristics: [grasp_parts(Grasp, Type, Yaw)],
+          subgoals: perform(arm_pose, _{arm: Hand, position: Position, grasp: Type, yaw: Yaw,
+                                        planned: @(true)}),
           description: "Move one end effector to a position on a planned collision-free trajectory."
         }).
 
 plans:plan(hand_at_pose_via(Hand, Position, Grasp, Via),
     plan{ level: basic_goal,
           inputs: [hand-Hand, position-Position, grasp-Grasp, via-Via],
-          subgoals: perform(arm_pose, _{arm: Hand, position: Position, grasp: Grasp, via: Via}),
-          description: "Move one end effector through trajectory points to a position."
+          heuristics: [grasp_parts(Grasp, Type, Yaw)],
+          subgoals: perform(arm_pose, _{arm: Hand, position: Position, grasp: Type, yaw: Yaw,
+                                        via: Via, planned: @(false)}),
+          description: "Move one end effector in straight lines through trajectory points to a position."
         }).
 
-plans:plan(hands_at_pose(Left, Right, Grasp),
+plans:plan(hands_at_pose(Left, Right, Grasps),
     plan{ level: basic_goal,
-          inputs: [left-Left, right-Right, grasp-Grasp],
-          subgoals: perform(arms_pose, _{left: _{position: Left, grasp: Grasp},
-                                         right: _{position: Right, grasp: Grasp}}),
+          inputs: [left-Left, right-Right, grasps-Grasps],
+          heuristics: [ two_grasps(Grasps, LeftGrasp, RightGrasp),
+                        grasp_parts(LeftGrasp, LType, LYaw),
+                        grasp_parts(RightGrasp, RType, RYaw) ],
+          subgoals: perform(arms_pose, _{left: _{position: Left, grasp: LType, yaw: LYaw, planned: @(false)},
+                                         right: _{position: Right, grasp: RType, yaw: RYaw, planned: @(false)}}),
           description: "Move both end effectors together."
         }).
 

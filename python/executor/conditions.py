@@ -26,6 +26,7 @@ class FluentRegistry:
         for hand in HANDS:
             self.state[f"touching({hand})"] = Fluent(f"touching({hand})", False)
             self.state[f"arm_moving({hand})"] = Fluent(f"arm_moving({hand})", False)
+        self.state["touching(both)"] = Fluent("touching(both)", False)
         self.state["base_moving"] = Fluent("base_moving", False)
         self.state["time"] = Fluent("time", 0.0)
         self._beliefs: weakref.WeakValueDictionary[str, Fluent] = weakref.WeakValueDictionary()
@@ -36,6 +37,8 @@ class FluentRegistry:
             touch = state.touch[hand]
             self.state[f"touching({hand})"].set(bool(touch[0] and touch[1]))
             self.state[f"arm_moving({hand})"].set(bool(state.arm_moving[hand]))
+        self.state["touching(both)"].set(self.state["touching(left)"].value
+                                         and self.state["touching(right)"].value)
         self.state["base_moving"].set(bool(state.base_moving))
         self.state["time"].set(round(state.time, 6))
 

@@ -61,6 +61,7 @@ class Executive:
         self.fluents = FluentRegistry(lambda q: kb.holds(Q_BELIEVED, {"Q": q}))
         self.interpreter = Interpreter(kb, sim.robot, self.fluents, self.perceive_now)
         self._next_percept = 0.0
+        self._last_state: dict[str, Any] = {}
         self.tick_seconds: list[float] = []
 
     def perceive_now(self) -> None:
@@ -71,13 +72,18 @@ class Executive:
         self._next_percept = self.sim.time + self.percept_period
 
     def _update_robot_state(self) -> None:
+        """Feed the robot's state to the fluents, and what changed of it to the beliefs."""
         state = self.sim.robot.state()
         self.fluents.update_from_state(state)
-        self.kb.once(Q_ROBOT_STATE, {"S": self.sim.robot.belief_dict(state)})
+        current = robot_state_dict(state)
+        changed = {k: v for k, v in current.items() if self._last_state.get(k) != v}
+        self._last_state = current
+        self.kb.once(Q_ROBOT_STATE, {"S": changed})
 
     def run(self, goal: str, seed: int, time_limit: float = 1800.0, measure_ticks: bool = False) -> RunResult:
         """Achieve ``goal`` (a goal term as text); returns when it ended or time ran out."""
         self.kb.once(Q_RESET)
+        self._last_state = {}
         self.kb.once(Q_CHECK)
         self.kb.once(Q_CONNECT, {"O": self.sim.geometry()})
         ctx = Context(trace=self.trace, make=self.interpreter, time=self.sim.time)
@@ -115,6 +121,17 @@ class Executive:
                          failures=failure_summary(self.trace),
                          injected_faults=[{"kind": f.kind, "time": round(f.time, 3), "detail": f.detail}
                                           for f in self.sim.injected_faults()])
+
+
+def robot_state_dict(state: Any) -> dict[str, Any]:
+    """What the beliefs keep of the robot's own state each tick."""
+    return {"time": round(state.time, 6),
+            "base": [state.base.x, state.base.y, state.base.yaw],
+            "moving": state.base_moving,
+            "hand_positions": {arm: list(pos) for arm, pos in state.hands.items()},
+            "idle": dict(state.idle),
+            "touch": {hand: list(t) for hand, t in state.touch.items()},
+            "wet": dict(state.wet)}
 
 
 def failure_summary(trace: Trace) -> list[dict[str, Any]]:

@@ -17,7 +17,7 @@ from .tasks import (Context, Decision, Fail, Monitor, Par, Pursue, Seq, Task, Ta
 
 Q_PLAN = "executive:executive_plan(G, P)"
 Q_HOLDS = "executive:executive_holds(G)"
-Q_ACHIEVED = "executive:executive_achieved(G)"
+Q_OUTCOME = "executive:executive_outcome(G, I, O, T)"
 Q_POSTCONDITION = "executive:executive_postcondition(G, R)"
 Q_RECOVERY = "executive:executive_recovery(G, F, N, D)"
 Q_TELL = "executive:executive_tell(F)"
@@ -42,6 +42,7 @@ class Interpreter:
         self.robot = robot
         self.fluents = fluents
         self.perceive_now = perceive_now
+        self.failures_reported = 0
 
     def __call__(self, spec: Any, parent: Task | None) -> Task:
         if not isinstance(spec, dict) or "op" not in spec:
@@ -78,7 +79,9 @@ class Interpreter:
 
     def _handler(self, goal: str) -> Callable[[Failure, int, Context], Decision]:
         def handle(failure: Failure, attempt: int, ctx: Context) -> Decision:
-            answer = self.kb.once(Q_RECOVERY, {"G": goal, "F": failure.to_dict(), "N": attempt})
+            self.failures_reported += 1
+            report = {**failure.to_dict(), "id": self.failures_reported}
+            answer = self.kb.once(Q_RECOVERY, {"G": goal, "F": report, "N": attempt})
             if answer is None:
                 return Decision("propagate", reason="no recovery decision")
             decision = answer["D"]
@@ -111,6 +114,7 @@ class Achieve(Task):
         kb = self.interpreter.kb
         if kb.holds(Q_HOLDS, {"G": self.goal}):
             ctx.trace.emit("skip", self.id, ctx.time, reason="goal holds")
+            self._report(ctx, "skipped")
             self.succeed(ctx)
             return
         answer = kb.once(Q_PLAN, {"G": self.goal})
@@ -130,10 +134,15 @@ class Achieve(Task):
             if verdict != "ok":
                 raise PlanFailure(Failure(verdict, goal=self.goal,
                                           parameters={"postcondition": "does not hold"}, time=ctx.time))
-            kb.once(Q_ACHIEVED, {"G": self.goal})
+            self._report(ctx, "succeeded")
             self.succeed(ctx, self.body.result)
         elif status is TaskStatus.FAILED:
+            self._report(ctx, "failed")
             self.fail(ctx, self.body.failure)
+
+    def _report(self, ctx: Context, outcome: str) -> None:
+        self.interpreter.kb.once(Q_OUTCOME, {"G": self.goal, "I": self.id, "O": outcome,
+                                             "T": round(ctx.time, 6)})
 
 
 class Perform(Task):

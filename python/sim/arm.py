@@ -52,6 +52,15 @@ def grasp_orientation(grasp: str, yaw: float) -> tuple[float, float, float, floa
     return _quaternion(m)
 
 
+def hand_yaw(grasp: str, orientation: Sequence[float]) -> float:
+    """The `yaw` of a grasp frame orientation: its approach direction ("side") or the
+    normal of its closing axis ("top"), projected on the floor."""
+    m = np.array(p.getMatrixFromQuaternion(orientation)).reshape(3, 3)
+    if grasp == "side":
+        return math.atan2(m[1, 0], m[0, 0])
+    return math.atan2(-m[0, 1], m[1, 1])
+
+
 def _quaternion(m: np.ndarray) -> tuple[float, float, float, float]:
     trace = m[0, 0] + m[1, 1] + m[2, 2]
     if trace > 0:
@@ -151,11 +160,12 @@ class ArmKinematics:
         try:
             if not collision_free:
                 return self._converge(arm, first, position, orientation)
+            touched = self.hands.touching_bodies(arm)
             starts = [first, *SEEDS, *(tuple(self.rng.uniform(arm_idx.lower, arm_idx.upper)) for _ in range(randoms))]
             best, best_clearance = None, -1.0
             for start in starts:
                 q = self._converge(arm, start, position, orientation)
-                if q is None or self._colliding(arm):
+                if q is None or self._colliding(arm, touched):
                     continue
                 clearance = self._clearance(arm)
                 if clearance > best_clearance + 1e-3:
@@ -167,31 +177,41 @@ class ArmKinematics:
             for j, q0, v0 in zip(arm_idx.joints, saved, velocities):
                 p.resetJointState(robot.body, j, q0, v0, physicsClientId=self.client)
 
-    def cartesian(self, arm: str, start: Sequence[float], goal: Sequence[float], orientation: Sequence[float],
-                  seed: Sequence[float], step: float = 0.03) -> list[np.ndarray] | None:
-        """Joint waypoints that move the grasp frame along a straight line, or None."""
-        count = max(1, int(math.ceil(math.dist(start, goal) / step)))
+    def cartesian(self, arm: str, start: Sequence[float], goal: Sequence[float],
+                  orientation: Callable[[float], Sequence[float]], seed: Sequence[float],
+                  step: float = 0.03, turn_step: float = 0.1) -> list[np.ndarray] | None:
+        """Joint waypoints that move the grasp frame along a straight line, or None.
+
+        `orientation(t)` is the grasp orientation at the fraction t of the line, so that the
+        hand can turn on the way (a door handle's arc); a step is at most `step` metres and
+        `turn_step` radians.
+        """
+        turn = orientation_error(orientation(0.0), orientation(1.0))
+        count = max(1, int(math.ceil(math.dist(start, goal) / step)), int(math.ceil(turn / turn_step)))
         out, q = [], tuple(seed)
         for k in range(1, count + 1):
             point = [a + (b - a) * k / count for a, b in zip(start, goal)]
-            solution = self.solve(arm, point, orientation, seed=q, collision_free=False)
+            solution = self.solve(arm, point, orientation(k / count), seed=q, collision_free=False)
             if solution is None:
                 return None
             q = solution
             out.append(np.array(q))
         return out
 
-    def _colliding(self, arm: str) -> bool:
-        """True if the arm (at its current teleported joints) or what it holds hits an obstacle."""
+    def _colliding(self, arm: str, touched: set[int]) -> bool:
+        """True if the arm (at its current teleported joints) or what it holds hits an obstacle.
+
+        The fingers may touch `touched` (what they touched before the check began: the object
+        about to be grasped, a door just let go); every other link must keep clear of it."""
         held = self.hands.held_body(arm)
         moved = self.hands.place_held(arm) if held is not None else None
         try:
             p.performCollisionDetection(physicsClientId=self.client)
-            links = self.robot.arms[arm].links
-            ignore = {held} if held is not None else set()
-            ignore |= self.hands.touching_bodies(arm)
+            links, fingers = self.robot.arms[arm].links, self.robot.arms[arm].fingers
             for c in p.getContactPoints(bodyA=self.robot.body, physicsClientId=self.client):
-                if c[3] in links and c[2] not in ignore and c[2] != self.robot.body and c[8] < MARGIN:
+                if c[3] not in links or c[2] in (held, self.robot.body) or c[8] >= MARGIN:
+                    continue
+                if not (c[3] in fingers and c[2] in touched):
                     return True
             if held is not None:
                 for c in p.getContactPoints(bodyA=held, physicsClientId=self.client):
@@ -209,9 +229,11 @@ class ArmKinematics:
 
     def config_valid(self, arm: str) -> Callable[[np.ndarray], bool]:
         """A validity test of arm configurations for the planner (restores nothing itself)."""
+        touched = self.hands.touching_bodies(arm)
+
         def valid(q: np.ndarray) -> bool:
             self.robot.set_arm(arm, q)
-            return not self._colliding(arm)
+            return not self._colliding(arm, touched)
         return valid
 
     def plan(self, arm: str, goal: Sequence[float]) -> list[np.ndarray] | None:

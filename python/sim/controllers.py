@@ -7,11 +7,12 @@ moving the arm somewhere else.
 """
 from __future__ import annotations
 
+import math
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from .arm import IDLE, ArmMotion, drive_arm, grasp_orientation
+from .arm import IDLE, ArmMotion, drive_arm, grasp_orientation, hand_yaw
 from .goals import GoalError
 
 if TYPE_CHECKING:
@@ -23,6 +24,12 @@ STUCK_S = 0.6
 
 def _limits_ok(lower: tuple[float, ...], upper: tuple[float, ...], angles: list[float]) -> bool:
     return all(lo - 1e-6 <= q <= hi + 1e-6 for q, lo, hi in zip(angles, lower, upper))
+
+
+def _turning(grasp: str, start_yaw: float, end_yaw: float):
+    """The grasp orientation along a leg that turns the hand from one yaw to another (shortest way)."""
+    turn = math.remainder(end_yaw - start_yaw, 2 * math.pi)
+    return lambda t: grasp_orientation(grasp, start_yaw + turn * t)
 
 
 class ArmGoal:
@@ -47,7 +54,12 @@ class ArmGoal:
         if not _limits_ok(idx.lower, idx.upper, angles):
             raise GoalError("location_unreachable", reason="angles outside the joint limits", angles=angles)
         current = np.array(robot.model.joint_positions(idx.joints))
-        return cls(robot, arm, [current, np.array(angles)], float(params.get("max_vel", 1.0)), False)
+        if not params.get("planned"):
+            return cls(robot, arm, [current, np.array(angles)], float(params.get("max_vel", 1.0)), False)
+        path = robot.kinematics.plan(arm, angles)
+        if path is None:
+            raise GoalError("location_unreachable", reason="no collision-free arm path", angles=angles)
+        return cls(robot, arm, path, float(params.get("max_vel", 1.0)), True)
 
     @classmethod
     def wrist(cls, robot: Robot, params: dict[str, Any]) -> ArmGoal:
@@ -76,17 +88,16 @@ class ArmGoal:
         waypoints = [current]
         seed = tuple(current)
         here = list(robot.model.grasp_pose(arm).position)
-        for via in [*(params.get("via") or []), [*position, yaw]]:
+        here_yaw = hand_yaw(grasp, robot.model.grasp_pose(arm).orientation)
+        for via in [] if planned else [*(params.get("via") or []), [*position, yaw]]:
             via_yaw = float(via[3]) if len(via) > 3 else yaw
             point = [float(v) for v in via[:3]]
-            if planned:
-                break
-            leg = kin.cartesian(arm, here, point, grasp_orientation(grasp, via_yaw), seed)
+            leg = kin.cartesian(arm, here, point, _turning(grasp, here_yaw, via_yaw), seed)
             if leg is None:
                 raise GoalError("location_unreachable", reason="the straight path leaves the arm's reach",
                                 point=point)
             waypoints += leg
-            seed, here = tuple(leg[-1]), point
+            seed, here, here_yaw = tuple(leg[-1]), point, via_yaw
         if planned:
             q = kin.solve(arm, position, grasp_orientation(grasp, yaw))
             if q is None:

@@ -136,7 +136,9 @@ class Camera:
                 props["content"] = sorted(k for k, v in obj.content.items() if v > 1e-4)
                 props["fill_level"] = round(obj.fill_level, 3)
                 props["boiling"] = sim.processes.boiling(obj)
-            return Percept(obj.type.name, self._noisy(pos, yaw, sigma, sigma_yaw), props)
+            # A percept locates the middle of what is seen, not the body frame at its bottom.
+            centre = (pos[0], pos[1], pos[2] + obj.type.height / 2)
+            return Percept(obj.type.name, self._noisy(centre, yaw, sigma, sigma_yaw), props)
         if kind == "part":
             part = sim.kitchen.parts[name]
             value = sim.part_position(name)

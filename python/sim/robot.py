@@ -23,6 +23,8 @@ from .navigation import FloorGrid, box_rectangles
 from .robot_model import ARMS, RobotModel
 from .values import CameraState, Pose2D, RobotState
 
+IDLE_TOLERANCE = 0.05  # rad: an arm this close to its idle pose counts as idle
+
 if TYPE_CHECKING:
     from .sim import Sim
 
@@ -226,11 +228,13 @@ class Robot:
     # --- state ---------------------------------------------------------------------------
     def state(self) -> RobotState:
         """The robot's state now (a few PyBullet reads)."""
-        joints, moving, fingers, touch = {}, {}, {}, {}
+        joints, moving, fingers, touch, hands, idle = {}, {}, {}, {}, {}, {}
         for arm in ARMS:
             idx = self.model.arms[arm]
             states = p.getJointStates(self.model.body, idx.joints, physicsClientId=self.client)
             joints[arm] = tuple(s[0] for s in states)
+            hands[arm] = self.model.grasp_pose(arm).position
+            idle[arm] = all(abs(a - b) < IDLE_TOLERANCE for a, b in zip(joints[arm], model.IDLE))
             moving[arm] = f"arm:{arm}" in self.running or any(abs(s[1]) > 0.02 for s in states)
             fingers[arm] = self.hands.opening(arm)
             touch[arm] = self.hands.touch(arm)
@@ -238,4 +242,4 @@ class Robot:
         base_moving = "base" in self.running or "base" in self.tails or math.hypot(vx, vy) > 1e-4 or abs(w) > 1e-4
         return RobotState(time=self.sim.time, base=self._base, base_velocity=self._base_velocity,
                           base_moving=base_moving, joints=joints, arm_moving=moving, fingers=fingers, touch=touch,
-                          camera=self.camera_state(), wet=dict(self.hands.wet))
+                          camera=self.camera_state(), hands=hands, idle=idle, wet=dict(self.hands.wet))

@@ -7,6 +7,7 @@ seeded from `seed`, so that the same seed gives the same run.
 from __future__ import annotations
 
 import contextlib
+import time
 from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
@@ -40,6 +41,7 @@ class Sim:
         self.client = p.connect(p.GUI if gui else p.DIRECT)
         self.dt = DT
         self.steps = 0
+        self.step_seconds = 0.0  # wall time inside stepSimulation, for the overhead benchmark
         client = self.client
         p.setGravity(0.0, 0.0, -9.81, physicsClientId=client)
         p.setTimeStep(DT, physicsClientId=client)
@@ -76,7 +78,9 @@ class Sim:
             self.robot.tick(DT)
             self.processes.tick(DT)
             self.faults.tick(DT)
+            t0 = time.perf_counter()
             p.stepSimulation(physicsClientId=self.client)
+            self.step_seconds += time.perf_counter() - t0
             self.steps += 1
 
     def run_until_done(self, handles: Any, timeout: float = 30.0) -> None:

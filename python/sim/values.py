@@ -63,6 +63,8 @@ class RobotState:
     fingers: dict[str, float]
     touch: dict[str, tuple[bool, bool]]
     camera: CameraState
+    hands: dict[str, tuple[float, float, float]] = field(default_factory=dict)
+    idle: dict[str, bool] = field(default_factory=dict)
     wet: dict[str, bool] = field(default_factory=dict)
 
 

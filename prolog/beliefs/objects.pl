@@ -1,0 +1,421 @@
+:- module(belief_objects,
+          [ believed_object/1,          % ?Object
+            believed_instance/2,        % +Class, -Object
+            must_be_object/1,           % +Object
+            object_type/2,              % ?Object, ?Type
+            object_pose/2,              % ?Object, -[X, Y, Z, Yaw]
+            object_seen_at/2,           % ?Object, ?Time
+            object_location/2,          % ?Object, ?Place
+            objects_at/2,               % +Furniture, -Object
+            object_moved/1,             % +Object
+            object_moved_at/2,          % ?Object, ?Time
+            object_stale/1,             % +Object
+            hand_holding/2,             % ?Hand, ?Object
+            hand_free/1,                % ?Hand
+            belief_holding/2,           % +Hand, +Object
+            belief_released/1,          % +Hand
+            association_distance/1,     % -Metres
+            object_candidate/4,         % +Type, +X, +Y, -Object
+            object_new_name/2,          % +Type, -Object
+            object_add/5,               % +Object, +Type, +[X, Y, Z, Yaw], +Time, +Props
+            object_update/5,            % +Object, +Type, +[X, Y, Z, Yaw], +Time, +Props
+            object_beliefs_reset/0
+          ]).
+:- use_module(library(error), [must_be/2, domain_error/2, existence_error/2]).
+:- use_module(library(lists), [member/2]).
+:- use_module(library(apply), [maplist/2]).
+:- use_module('../ontology', [subclass_of/2]).
+:- use_module('../semantic_map', [furniture/2, part_of_star/2, place_at/2]).
+:- use_module(robot, [robot_base_pose/1, hand_position/2, hand/1]).
+:- use_module(clock, [belief_now/1]).
+
+/** <module> Object beliefs: the objects the robot believes in, and what its hands hold
+
+Each believed object has a type, a pose, the time it was last perceived, properties
+and a place (`in(cupboard)`, `on(table)`) derived from the pose and the semantic map.
+Objects are indexed by every class above their type, most recently perceived first,
+so "the latest cup" is the first clause of an indexed fact, whatever the number of
+objects; and by the cell of a spatial hash, so that data association (percepts.pl)
+looks at the neighbourhood of a percept only.  An object in a hand moves with it.
+
+    ?- object_add(cup_1, cup, [4.3, 3.7, 0.95, 0.0], 10.0, [colour-red]),
+       object_location(cup_1, Place).
+    Place = in(cupboard).
+*/
+
+:- dynamic
+    belief_/7,                      % Object, Type, X, Y, Z, Yaw, Time
+    belief_property_/3,             % Object, Key, Value
+    class_member_/2,                % Class, Object (most recent first)
+    cell_/2,                        % CellKey, Object
+    place_/2,                       % Object, Place
+    at_member_/2,                   % Furniture, Object (most recent first)
+    name_counter_/2,                % Type, N
+    moved_/2,                       % Object, Time
+    holding_/3.                     % Hand, Object, Grip
+
+:- multifile
+    ontology:individual_type/2,
+    ontology:individual_property/3.
+ontology:individual_type(Object, Type) :-
+    belief_(Object, Type, _, _, _, _, _).
+ontology:individual_property(Object, Key, Value) :-
+    belief_property_(Object, Key, Value).
+
+%!  association_distance(-Metres) is det.
+%
+%   A percept further than this from every believed object of its type is a new object.
+
+association_distance(0.12).
+
+:- table ancestors/2 as incremental.
+ancestors(Type, Classes) :-
+    findall(C, subclass_of(Type, C), Classes).
+
+% ---------------------------------------------------------------- the store
+
+%!  object_candidate(+Type, +X, +Y, -Object) is nondet.
+%
+%   Object is a believed object of Type in the cells of the spatial hash around
+%   (X, Y), or one held by a hand wherever it is.  Every object of Type within
+%   association_distance/1 of (X, Y) is among them.
+
+object_candidate(Type, X, Y, Object) :-
+    cell_coords(X, Y, IX, IY),
+    member(DX, [-1, 0, 1]),
+    member(DY, [-1, 0, 1]),
+    CX is IX + DX,
+    CY is IY + DY,
+    cell_key(CX, CY, Key),
+    cell_(Key, Object),
+    belief_(Object, Type, _, _, _, _, _).
+object_candidate(Type, _, _, Object) :-
+    holding_(_, Object, _),
+    belief_(Object, Type, _, _, _, _, _).
+
+cell_coords(X, Y, IX, IY) :-
+    association_distance(C),
+    IX is floor(X / C),
+    IY is floor(Y / C).
+
+cell_key(IX, IY, Key) :-
+    Key is IX * 1000003 + IY.
+
+point_cell(X, Y, Key) :-
+    cell_coords(X, Y, IX, IY),
+    cell_key(IX, IY, Key).
+
+%!  object_new_name(+Type, -Object) is det.
+%
+%   Object is a fresh name `Type_N` for a new object of Type: neither a believed object
+%   nor a part of the semantic map.
+
+object_new_name(Type, Object) :-
+    (   retract(name_counter_(Type, N0))
+    ->  true
+    ;   N0 = 0
+    ),
+    N is N0 + 1,
+    assertz(name_counter_(Type, N)),
+    format(atom(Candidate), '~w_~d', [Type, N]),
+    (   ( belief_(Candidate, _, _, _, _, _, _) ; furniture(Candidate, _) )
+    ->  object_new_name(Type, Object)
+    ;   Object = Candidate
+    ).
+:- det(object_new_name/2).
+
+%!  object_add(+Object, +Type, +Pose, +Time, +Properties) is det.
+%!  object_update(+Object, +Type, +Pose, +Time, +Properties) is det.
+%
+%   Believe in a new Object of Type, or that the believed Object of Type is now at
+%   `Pose = [X, Y, Z, Yaw]`, perceived at Time; Properties are Key-Value pairs that
+%   replace the values the object had for these keys.  A held object keeps its place
+%   in the hand.
+
+object_add(Object, Type, [X, Y, Z, Yaw], Time, Props) :-
+    assertz(belief_(Object, Type, X, Y, Z, Yaw, Time)),
+    set_properties(Object, Props),
+    ancestors(Type, Classes),
+    forall(member(C, Classes), asserta(class_member_(C, Object))),
+    point_cell(X, Y, Key),
+    assertz(cell_(Key, Object)),
+    set_place(Object, [X, Y, Z]).
+
+object_update(Object, Type, [X, Y, Z, Yaw], Time, Props) :-
+    retract(belief_(Object, Type, X0, Y0, _, _, _)),
+    assertz(belief_(Object, Type, X, Y, Z, Yaw, Time)),
+    set_properties(Object, Props),
+    ancestors(Type, Classes),
+    forall(member(C, Classes),
+           ( retract(class_member_(C, Object)),
+             asserta(class_member_(C, Object))
+           )),
+    point_cell(X0, Y0, Key0),
+    point_cell(X, Y, Key),
+    (   Key0 == Key
+    ->  true
+    ;   retract(cell_(Key0, Object)),
+        assertz(cell_(Key, Object))
+    ),
+    (   holding_(_, Object, _)
+    ->  true
+    ;   set_place(Object, [X, Y, Z])
+    ).
+:- det(object_add/5).
+:- det(object_update/5).
+
+set_properties(Object, Pairs) :-
+    forall(member(Key-Value, Pairs),
+           ( retractall(belief_property_(Object, Key, _)),
+             assertz(belief_property_(Object, Key, Value))
+           )).
+
+set_place(Object, Point) :-
+    (   place_at(Point, Place)
+    ->  true
+    ;   Place = unknown
+    ),
+    retractall(place_(Object, _)),
+    assertz(place_(Object, Place)),
+    retractall(at_member_(_, Object)),
+    (   Place =.. [_, Where],
+        Where \== floor
+    ->  forall(part_of_star(Where, Whole), asserta(at_member_(Whole, Object)))
+    ;   true
+    ).
+
+% ---------------------------------------------------------------- object queries
+
+%!  believed_object(?Object) is nondet.
+%
+%   Object is believed to exist, most recently perceived first.
+
+believed_object(Object) :-
+    (   nonvar(Object)
+    ->  belief_(Object, _, _, _, _, _, _)
+    ;   class_member_(entity, Object)
+    ).
+
+%!  believed_instance(+Class, -Object) is nondet.
+%
+%   Object is a believed object whose type is Class or below it, most recently
+%   perceived first.  Indexed on Class: the first answer costs the same for any number
+%   of believed objects.
+
+believed_instance(Class, Object) :-
+    class_member_(Class, Object).
+
+%!  must_be_object(+Object) is det.
+%
+%   @error instantiation_error if Object is unbound.
+%   @error existence_error(object, Object) if Object is not a believed object.
+
+must_be_object(Object) :-
+    must_be(atom, Object),
+    (   belief_(Object, _, _, _, _, _, _)
+    ->  true
+    ;   existence_error(object, Object)
+    ).
+:- det(must_be_object/1).
+
+%!  object_type(?Object, ?Type) is nondet.
+%
+%   Object was perceived as a Type (a leaf class, as percepts name it).
+
+object_type(Object, Type) :-
+    belief_(Object, Type, _, _, _, _, _).
+
+%!  object_pose(?Object, -Pose) is nondet.
+%
+%   Pose `[X, Y, Z, Yaw]` where Object is believed to be.  An object in a hand moves
+%   with the hand: with the hand's position in the robot state (key `hand_positions`)
+%   it keeps its offset to the hand, else its offset to the robot's base.
+%
+%   @error existence_error(object, Object) if Object is bound but not believed.
+
+object_pose(Object, Pose) :-
+    (   nonvar(Object)
+    ->  must_be_object(Object)
+    ;   true
+    ),
+    belief_(Object, _, X, Y, Z, Yaw, _),
+    (   holding_(_, Object, Grip)
+    ->  held_pose(Grip, [X, Y, Z, Yaw], Pose)
+    ;   Pose = [X, Y, Z, Yaw]
+    ).
+
+held_pose(hand(Hand, DX, DY, DZ), [_, _, _, Yaw], [X, Y, Z, Yaw]) :-
+    hand_position(Hand, [HX, HY, HZ]),
+    !,
+    X is HX + DX,
+    Y is HY + DY,
+    Z is HZ + DZ.
+held_pose(base(U, V, DZ, DYaw, _), [_, _, Z0, _], [X, Y, Z, Yaw]) :-
+    robot_base_pose([BX, BY, BYaw]),
+    !,
+    X is BX + cos(BYaw)*U - sin(BYaw)*V,
+    Y is BY + sin(BYaw)*U + cos(BYaw)*V,
+    Z is Z0 + DZ,
+    Yaw is BYaw + DYaw.
+held_pose(_, Pose, Pose).
+
+%!  object_seen_at(?Object, ?Time) is nondet.
+%
+%   Object was last perceived at Time.
+
+object_seen_at(Object, Time) :-
+    belief_(Object, _, _, _, _, _, Time).
+
+%!  object_location(?Object, ?Place) is nondet.
+%
+%   Place is `in(Container)`, `on(Surface)`, `on(floor)`, `in_hand(Hand)` or
+%   `unknown`, derived from the believed pose and the semantic map.
+
+object_location(Object, Place) :-
+    (   nonvar(Object)
+    ->  must_be_object(Object)
+    ;   true
+    ),
+    (   holding_(Hand, Object, _)
+    ->  Place = in_hand(Hand)
+    ;   place_(Object, Place)
+    ).
+
+%!  objects_at(+Furniture, -Object) is nondet.
+%
+%   Object is on or in Furniture or a part of it (the hot plate is part of the worktop),
+%   most recently perceived first.
+
+objects_at(Furniture, Object) :-
+    at_member_(Furniture, Object),
+    \+ holding_(_, Object, _).
+
+%!  object_moved(+Object) is det.
+%
+%   A failure says Object is not where it was believed: references to it made before
+%   now are invalid, and it is stale until perceived again.
+%
+%   @error existence_error(object, Object) if Object is not believed.
+
+object_moved(Object) :-
+    must_be_object(Object),
+    belief_now(Now),
+    retractall(moved_(Object, _)),
+    assertz(moved_(Object, Now)).
+:- det(object_moved/1).
+
+%!  object_moved_at(?Object, ?Time) is nondet.
+%
+%   object_moved/1 was last said of Object at Time.
+
+object_moved_at(Object, Time) :-
+    moved_(Object, Time).
+
+%!  object_stale(+Object) is semidet.
+%
+%   Object was said to have moved and has not been perceived since.
+
+object_stale(Object) :-
+    moved_(Object, Moved),
+    belief_(Object, _, _, _, _, _, Seen),
+    Seen =< Moved.
+
+% ---------------------------------------------------------------- hands
+
+%!  hand_holding(?Hand, ?Object) is nondet.
+%
+%   Hand is believed to hold Object.
+
+hand_holding(Hand, Object) :-
+    holding_(Hand, Object, _).
+
+%!  hand_free(?Hand) is nondet.
+%
+%   Hand holds nothing.
+
+hand_free(Hand) :-
+    hand(Hand),
+    \+ holding_(Hand, _, _).
+
+%!  belief_holding(+Hand, +Object) is det.
+%
+%   Hand (left, right or both) now holds Object, which from now on moves with it.
+%
+%   @error domain_error(hand, Hand); existence_error(object, Object).
+
+belief_holding(Hand, Object) :-
+    must_be_hand_or_both(Hand, Hands),
+    must_be_object(Object),
+    object_pose(Object, [X, Y, Z, Yaw]),
+    retractall(holding_(_, Object, _)),
+    forall(member(H, Hands),
+           ( retractall(holding_(H, _, _)),
+             grip(H, [X, Y, Z, Yaw], Grip),
+             assertz(holding_(H, Object, Grip))
+           )).
+:- det(belief_holding/2).
+
+grip(Hand, [X, Y, Z, _], hand(Hand, DX, DY, DZ)) :-
+    hand_position(Hand, [HX, HY, HZ]),
+    !,
+    DX is X - HX,
+    DY is Y - HY,
+    DZ is Z - HZ.
+grip(_, [X, Y, Z, Yaw], base(U, V, 0.0, DYaw, Z)) :-
+    robot_base_pose([BX, BY, BYaw]),
+    !,
+    DX is X - BX,
+    DY is Y - BY,
+    U is cos(BYaw)*DX + sin(BYaw)*DY,
+    V is -sin(BYaw)*DX + cos(BYaw)*DY,
+    DYaw is Yaw - BYaw.
+grip(_, _, none).
+
+%!  belief_released(+Hand) is det.
+%
+%   Hand (left, right or both) let go: what it held stays where the hand had it.
+%
+%   @error domain_error(hand, Hand).
+
+belief_released(Hand) :-
+    must_be_hand_or_both(Hand, Hands),
+    forall(( member(H, Hands),
+             holding_(H, Object, _)
+           ),
+           release(H, Object)).
+:- det(belief_released/1).
+
+release(Hand, Object) :-
+    object_pose(Object, [X, Y, Z, Yaw]),
+    retractall(holding_(Hand, Object, _)),
+    (   holding_(_, Object, _)
+    ->  true
+    ;   retract(belief_(Object, Type, X0, Y0, _, _, Seen)),
+        assertz(belief_(Object, Type, X, Y, Z, Yaw, Seen)),
+        point_cell(X0, Y0, Key0),
+        point_cell(X, Y, Key),
+        retract(cell_(Key0, Object)),
+        assertz(cell_(Key, Object)),
+        set_place(Object, [X, Y, Z])
+    ).
+
+must_be_hand_or_both(Hand, Hands) :-
+    must_be(atom, Hand),
+    (   Hand == both
+    ->  Hands = [left, right]
+    ;   hand(Hand)
+    ->  Hands = [Hand]
+    ;   domain_error(hand, Hand)
+    ).
+
+%!  object_beliefs_reset is det.
+%
+%   Forget every object, every holding and every object name used.
+
+object_beliefs_reset :-
+    maplist(retractall,
+            [ belief_(_, _, _, _, _, _, _), belief_property_(_, _, _),
+              class_member_(_, _), cell_(_, _), place_(_, _), at_member_(_, _),
+              name_counter_(_, _), moved_(_, _), holding_(_, _, _)
+            ]).
+:- det(object_beliefs_reset/0).
