@@ -69,12 +69,12 @@ first, so "the latest cup" is the first clause of an indexed fact, whatever the 
 of objects.  Robot state facts are updated in place: one clause per key, retracted and
 asserted, so clause counts (and SWI-Prolog's JIT indexes) stay stable tick after tick.
 
-The module gathers the beliefs' parts: beliefs/percepts.pl (data association),
-beliefs/objects.pl (objects and what the hands hold), beliefs/parts.pl (doors and
-drawers), beliefs/robot.pl (robot state), beliefs/reports.pl (failures and goal
-outcomes), beliefs/clock.pl and beliefs/janus_values.pl.  robot_state_/2, the store of
-the robot state, is imported so that its clause count can be watched as
-`beliefs:robot_state_/2`.
+This module re-exports the predicates of the modules that do the work:
+beliefs/percepts.pl (data association), beliefs/objects.pl (objects and what the hands
+hold), beliefs/parts.pl (doors and drawers), beliefs/robot.pl (robot state),
+beliefs/reports.pl (failures and goal outcomes), beliefs/clock.pl (the latest time)
+and beliefs/janus_values.pl (Python values).  It imports robot_state_/2, the store of
+the robot state, so that its clause count can be watched as `beliefs:robot_state_/2`.
 
     ?- belief_percepts([_{type: cup, pose: [4.3, 3.7, 0.95, 0.0],
                           properties: _{colour: red, status: clean}, name: @none}],

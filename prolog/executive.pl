@@ -172,7 +172,11 @@ executive_believed(Text) :-
     catch(heuristics:Query, plan_failure(_, _), fail).
 
 believable(location_free(_, _)).
-believable(object_state(_, _, _)).
+believable(device_state(_, _)).
+believable(container_full(_)).
+believable(container_empty(_)).
+believable(content_boiling(_)).
+believable(content_cooked(_)).
 
 %!  executive_perceive(+DesignatorText, -Object) is semidet.
 %

@@ -11,6 +11,7 @@
 :- use_module(semantic_map).
 :- use_module(ontology).
 :- use_module(articulations).
+:- use_module(heuristics/cooking).
 
 /** <module> Heuristics: the parameters that plans abstract from
 

@@ -51,6 +51,7 @@ try_in_order/1 of Step for each solution of the heuristic Generator. A new plan 
 :- use_module(plans/basic_goals).
 :- use_module(plans/basic_manipulation).
 :- use_module(plans/higher_level).
+:- use_module(plans/cooking).
 :- use_module(plans/activities).
 
 %!  basic_goal(?Name, ?Params) is nondet.

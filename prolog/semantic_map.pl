@@ -50,9 +50,11 @@ drawer, dishwasher and sink, one per shelf level, numbered as the world file's
 (yaw: the direction the person faces), and standing poses for the robot in front of
 furniture.
 
-The module gathers three: semantic_map/world_file.pl reads and checks the world file,
-semantic_map/facts.pl holds the map and answers queries over furniture, seats and
-persons, semantic_map/places.pl says where a point is and where the robot can stand.
+This module loads the map and re-exports the queries of the modules that do the work:
+semantic_map/world_file.pl reads and checks the world file, semantic_map/facts.pl holds
+the map and answers queries over furniture, seats and persons, semantic_map/places.pl
+says where a point is and where the robot can stand, and semantic_map/frames.pl turns
+vectors by a yaw for them.
 
     ?- seat_cover_pose(seat_south, P).
     P = [2.5, 0.7, 0.74, 1.5708].

@@ -24,3 +24,25 @@ plans:plan(cover_placed(Person, Type),
           recover: [object_not_found, location_occupied],
           description: "Put an entity of a kind at a person's cover on the table."
         }).
+
+% The paper's second activity (its Figure 7): the colander into the sink, the pot filled
+% with tap water and put on the hot plate, the water brought to the boil while stirring,
+% the pasta poured in and cooked, the water and pasta poured into the colander.
+plans:plan(boil_pasta,
+    plan{ level: activity,
+          heuristics: [ designator_id(some(entity, [type(cooking_pot)]), Pot),
+                        designator_id(some(entity, [type(colander)]), Colander),
+                        designator_id(some(entity, [type(pasta_package)]), Pasta) ],
+          subgoals: seq([ achieve(entity_placed_at_location(Colander, some(location, [in(sink)]))),
+                          achieve(container_filled(Pot)),
+                          achieve(entity_placed_at_location(Pot, some(location, [on(hot_plate)]))),
+                          achieve(device_switched(hot_plate, on)),
+                          achieve(content_stirred(Pot, content_boiling(Pot))),
+                          achieve(content_transfilled(Pasta, Pot)),
+                          achieve(entity_placed_at_location(Pasta, some(location, [on(worktop)]))),
+                          achieve(content_stirred(Pot, content_cooked(Pot))),
+                          achieve(device_switched(hot_plate, off)),
+                          achieve(content_transfilled(Pot, Colander)),
+                          achieve(entity_placed_at_location(Pot, some(location, [on(worktop)]))) ]),
+          description: "Boil pasta: fill the pot with water, boil it on the hot plate, cook the pasta in it, drain it in the colander."
+        }).

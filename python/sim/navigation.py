@@ -17,7 +17,7 @@ import pybullet as p
 from .bodies import BoxRecord
 
 RESOLUTION = 0.05
-FOOTPRINT = 0.33
+FOOTPRINT = 0.32  # base radius 0.26 and a 6 cm margin; lets the base pass the 0.7 m gap south of the table
 CLEARANCE = 0.42
 
 

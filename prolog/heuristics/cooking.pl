@@ -1,0 +1,119 @@
+:- module(cooking_heuristics,
+          [ switch_hand/2,              % +Device, -Hand
+            switch_press/5,             % +Device, +Hand, -Pose, -Above, -Pressed
+            device_state/2,             % +Device, ?State
+            under_tap_location/2,       % +Container, -Location
+            fill_timeout/2,             % +Container, -Seconds
+            container_full/1,           % +Container
+            container_empty/1,          % +Container
+            content_boiling/1,          % +Container
+            content_cooked/1,           % +Container
+            stirring_tool/1,            % -Designator
+            stirring_circle/4,          % +Container, -Hand, -Above, -Circle
+            gripping_hand_of/2,         % +Entity, -Hand
+            pouring_pose/5              % +From, +To, +Hand, -Pose, -Above
+          ]).
+:- use_module(library(lists), [numlist/3]).
+:- use_module(library(apply), [maplist/3]).
+:- use_module('../devices').
+:- use_module('../designators').
+:- use_module('../beliefs').
+:- use_module('../ontology', [object_property/3]).
+
+/** <module> Heuristics of the cooking plans: switches, water, stirring, pouring
+
+    ?- cooking_heuristics:switch_press(hot_plate, right, Pose, Above, Pressed).
+*/
+
+full_fraction(0.6).
+press_depth(0.015).
+
+switch_hand(_Device, right).
+
+%!  switch_press(+Device, +Hand, -Pose, -Above, -Pressed) is det.
+%
+%   Where to stand to press the device's switch with Hand, the hand's position above
+%   the switch, and the position that presses it.
+
+switch_press(Device, Hand, Pose, [X, Y, ZA], [X, Y, ZP]) :-
+    device_switch_position(Device, [X, Y, Z]),
+    heuristics:standing_pose_for_point([X, Y], Hand, Pose),
+    press_depth(D),
+    ZP is Z + 0.035 - D,
+    ZA is Z + 0.12.
+
+%!  device_state(+Device, ?State) is semidet.
+%
+%   The robot believes Device is switched State (on or off).
+
+device_state(Device, on) :-
+    device_believed_on(Device), !.
+device_state(Device, off) :-
+    \+ device_believed_on(Device).
+
+under_tap_location(_Container, some(location, [in(sink), near(Spout)])) :-
+    tap_spout_position(tap, Spout).
+
+fill_timeout(_Container, 90.0).
+
+entity_object_now(Entity, Object) :-
+    (   designator_reference(Entity, O) -> Object = O ; atom(Entity), Object = Entity ).
+
+container_full(Container) :-
+    entity_object_now(Container, Object),
+    object_property(Object, fill_level, Level),
+    number(Level),
+    full_fraction(F),
+    Level >= F.
+
+container_empty(Container) :-
+    entity_object_now(Container, Object),
+    object_property(Object, fill_level, Level),
+    number(Level),
+    Level < 0.05.
+
+content_boiling(Container) :-
+    entity_object_now(Container, Object),
+    object_property(Object, boiling, true).
+
+content_cooked(Container) :-
+    entity_object_now(Container, Object),
+    object_property(Object, content, Content),
+    is_list(Content),
+    memberchk(cooked_pasta, Content).
+
+stirring_tool(Tool) :-
+    heuristics:designator_id(some(entity, [type(wooden_spoon)]), Tool).
+
+%!  stirring_circle(+Container, -Hand, -Above, -Circle) is det.
+%
+%   A circle of points inside the container, a few centimetres above its bottom, for
+%   the hand that holds the wooden spoon, and the point above the container to start from.
+
+stirring_circle(Container, Hand, [X, Y, ZA], Circle) :-
+    entity_object_now(Container, Object),
+    object_pose(Object, [X, Y, Z|_]),
+    (   hand_holding(Hand, Spoon), object_type(Spoon, wooden_spoon) -> true ; Hand = right ),
+    ZA is Z + 0.35,
+    ZS is Z + 0.25,
+    numlist(0, 7, Is),
+    maplist(circle_point(X, Y, ZS, 0.04), Is, Circle).
+
+circle_point(X, Y, Z, R, I, [PX, PY, Z]) :-
+    A is I*pi/4,
+    PX is X + R*cos(A),
+    PY is Y + R*sin(A).
+
+gripping_hand_of(Entity, Hand) :-
+    heuristics:gripping_hand(Entity, Hand).
+
+%!  pouring_pose(+From, +To, +Hand, -Pose, -Above) is det.
+%
+%   Where to stand and where to hold From so that it empties into To.
+
+pouring_pose(_From, To, Hand, Pose, [X, Y, Z]) :-
+    entity_object_now(To, Target),
+    object_pose(Target, [X0, Y0, Z0|_]),
+    heuristics:standing_pose_for_point([X0, Y0], Hand, Pose),
+    X = X0, Y = Y0,
+    Z is Z0 + 0.25.

@@ -1,0 +1,83 @@
+:- module(cooking, []).
+
+/** <module> Higher-level manipulation for cooking: devices, water, stirring, pouring
+
+Switch a device on or off by pressing its switch, fill a container with tap water,
+stir the content of a container, and transfill the content of one container into
+another by tilting it. Each checks its result in the robot's beliefs, which come from
+what the camera sees (the device's state, a container's fill level and content).
+
+    ?- plan_slot(container_filled, subgoals, S).
+*/
+
+:- multifile plans:plan/2, plans:holds/1.
+
+plans:plan(device_switched(Device, State),
+    plan{ level: higher_level,
+          inputs: [device-Device, state-State],
+          heuristics: [ switch_hand(Device, Hand),
+                        switch_press(Device, Hand, Pose, Above, Pressed) ],
+          prepare: [arms_idle],
+          subgoals: seq([ achieve(robot_at_pose(Pose)),
+                          achieve(hand_at_pose(Hand, Above, top)),
+                          achieve(hand_at_pose_via(Hand, Pressed, top, [])),
+                          achieve(hand_at_pose_via(Hand, Above, top, [])),
+                          achieve(arm_at_idle_pose(Hand)),
+                          wait_for(believed(device_state(Device, State)), 2.0, location_unreachable) ]),
+          recover: [location_unreachable],
+          description: "Switch a device on or off by pressing its switch, and see that it is."
+        }).
+
+plans:plan(container_filled(Container0),
+    plan{ level: higher_level,
+          inputs: [container-Container0],
+          heuristics: [ designator_id(Container0, Container),
+                        under_tap_location(Container, Location),
+                        fill_timeout(Container, Timeout) ],
+          subgoals: seq([ achieve(entity_placed_at_location(Container, Location)),
+                          achieve(device_switched(tap, on)),
+                          wait_for(believed(container_full(Container)), Timeout, location_unreachable),
+                          achieve(device_switched(tap, off)) ]),
+          recover: [location_unreachable],
+          description: "Fill a container with tap water: put it under the tap, open the tap, wait until it is full enough, close the tap."
+        }).
+
+plans:plan(content_stirred(Container, Condition),
+    plan{ level: higher_level,
+          inputs: [container-Container, until-Condition],
+          heuristics: [ designator_id(Container, C),
+                        stirring_tool(Tool),
+                        stirring_circle(C, Hand, Above, Circle) ],
+          subgoals: seq([ achieve(entity_perceived(Tool)),
+                          achieve(entity_picked_up(Tool, Hand)),
+                          pursue([ wait_for(believed(Condition)),
+                                   whenever(not(believed(Condition)),
+                                            seq([ achieve(hand_at_pose(Hand, Above, top)),
+                                                  achieve(hand_at_pose_via(Hand, Above, top, Circle)) ])) ]),
+                          achieve(hand_at_pose(Hand, Above, top)) ]),
+          description: "Stir the content of a container with a wooden spoon until a condition holds (the water boils, the pasta is cooked)."
+        }).
+
+plans:plan(content_transfilled(From0, To0),
+    plan{ level: higher_level,
+          inputs: [from-From0, to-To0],
+          heuristics: [ designator_id(From0, From),
+                        designator_id(To0, To),
+                        gripping_hand_of(From, Hand),
+                        pouring_pose(From, To, Hand, Pose, Above) ],
+          subgoals: seq([ achieve(entity_perceived(From)),
+                          achieve(entity_perceived(To)),
+                          achieve(entity_picked_up(From, Hand)),
+                          achieve(robot_at_pose(Pose)),
+                          achieve(hand_at_pose(Hand, Above, side)),
+                          achieve(wrist_turned(Hand, 2.2)),
+                          wait_for(believed(container_empty(From)), 10.0, location_unreachable),
+                          achieve(wrist_turned(Hand, 0.0)) ]),
+          description: "Pour the content of a held container into another one by turning the wrist over it."
+        }).
+
+plans:holds(device_switched(Device, State)) :-
+    heuristics:device_state(Device, State).
+plans:holds(container_filled(Container)) :-
+    atom(Container),
+    heuristics:container_full(Container).
