@@ -124,7 +124,7 @@ entity_object(Entity, Object) :-
 
 entity_in_hand(Entity, Hand) :-
     designator_reference(Entity, Object),
-    hand_holding(Hand, Object).
+    (   Hand == any -> hand_holding(_, Object) ; hand_holding(Hand, Object) ).
 
 entity_container(Entity, Container) :-
     entity_object(Entity, Object),
@@ -467,6 +467,22 @@ search_place(Entity, Place) :-
                  \+ memberchk(P, Kept) ), Others),
     append(Kept, Others, Places),
     member(Place, Places).
+
+%!  camera_angles_towards(+Point, -Pan, -Tilt) is det.
+%
+%   Pan and tilt (positive looks down) that point the camera at Point from the robot's
+%   believed base pose.
+
+camera_angles_towards([X, Y, Z], Pan, Tilt) :-
+    robot_base_pose([RX, RY, RYaw]),
+    robot_parameter(camera_height, CH),
+    robot_parameter(camera_behind_centre, CB),
+    CX is RX - CB*cos(RYaw),
+    CY is RY - CB*sin(RYaw),
+    Bearing is atan2(Y - CY, X - CX),
+    Pan is atan2(sin(Bearing - RYaw), cos(Bearing - RYaw)),
+    hypot(X - CX, Y - CY, D),
+    Tilt is atan2(CH - Z, D).
 
 %!  view_pose(+Place, -Pose, -Tilt) is det.
 %

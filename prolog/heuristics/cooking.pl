@@ -9,8 +9,8 @@
             content_boiling/1,          % +Container
             content_cooked/1,           % +Container
             stirring_tool/1,            % -Designator
-            stirring_circle/4,          % +Container, -Hand, -Above, -Circle
-            gripping_hand_of/2,         % +Entity, -Hand
+            stirring_circle/3,          % +Container, -Above, -Circle
+            holding_hand/2,             % +Entity, -Hand
             pouring_pose/5              % +From, +To, +Hand, -Pose, -Above
           ]).
 :- use_module(library(lists), [numlist/3]).
@@ -85,15 +85,14 @@ content_cooked(Container) :-
 stirring_tool(Tool) :-
     heuristics:designator_id(some(entity, [type(wooden_spoon)]), Tool).
 
-%!  stirring_circle(+Container, -Hand, -Above, -Circle) is det.
+%!  stirring_circle(+Container, -Above, -Circle) is det.
 %
-%   A circle of points inside the container, a few centimetres above its bottom, for
-%   the hand that holds the wooden spoon, and the point above the container to start from.
+%   A circle of points inside the container for the hand that holds the wooden spoon,
+%   and the point above the container to start from.
 
-stirring_circle(Container, Hand, [X, Y, ZA], Circle) :-
+stirring_circle(Container, [X, Y, ZA], Circle) :-
     entity_object_now(Container, Object),
     object_pose(Object, [X, Y, Z|_]),
-    (   hand_holding(Hand, Spoon), object_type(Spoon, wooden_spoon) -> true ; Hand = right ),
     ZA is Z + 0.35,
     ZS is Z + 0.25,
     numlist(0, 7, Is),
@@ -104,8 +103,17 @@ circle_point(X, Y, Z, R, I, [PX, PY, Z]) :-
     PX is X + R*cos(A),
     PY is Y + R*sin(A).
 
-gripping_hand_of(Entity, Hand) :-
-    heuristics:gripping_hand(Entity, Hand).
+%!  holding_hand(+Entity, -Hand) is det.
+%
+%   The hand that holds the entity.
+%
+%   @throws plan_failure(entity_lost, _) if no hand holds it.
+
+holding_hand(Entity, Hand) :-
+    (   entity_object_now(Entity, Object), hand_holding(Hand, Object)
+    ->  true
+    ;   throw(plan_failure(entity_lost, _{entity: Entity}))
+    ).
 
 %!  pouring_pose(+From, +To, +Hand, -Pose, -Above) is det.
 %

@@ -99,6 +99,14 @@ plans:plan(camera_pointed(Pan, Tilt, Zoom),
           description: "Point the camera."
         }).
 
+plans:plan(camera_looking_at(Point),
+    plan{ level: basic_goal,
+          inputs: [point-Point],
+          heuristics: [camera_angles_towards(Point, Pan, Tilt)],
+          subgoals: perform(camera, _{pan: Pan, tilt: Tilt, zoom: 1.0}),
+          description: "Point the camera at a point, from where the robot stands."
+        }).
+
 plans:plan(gripper_dry(Hand),
     plan{ level: basic_goal,
           inputs: [hand-Hand],

@@ -22,6 +22,14 @@ plans:plan(gripper_opened(Hand),
           description: "Open the gripper of a hand that holds nothing."
         }).
 
+plans:plan(gripper_closed(Hand),
+    plan{ level: basic_manipulation,
+          inputs: [hand-Hand],
+          heuristics: [opening_velocity(Hand, V)],
+          subgoals: perform(gripper, _{hand: Hand, position: 0.01, velocity: V}),
+          description: "Close an empty gripper, for pressing a switch or pushing with the finger tips."
+        }).
+
 plans:plan(wrist_turned(Hand, Angle),
     plan{ level: basic_manipulation,
           inputs: [hand-Hand, angle-Angle],

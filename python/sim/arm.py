@@ -142,6 +142,36 @@ class ArmKinematics:
                     best = min(best, c[8])
         return best
 
+    def _elbow_seeds(self, arm: str, position: Sequence[float],
+                     orientation: Sequence[float]) -> list[tuple[float, ...]]:
+        """Two-link (elbow up and down) solutions in the vertical plane through the wrist point.
+
+        The shoulder pans towards the wrist point, lift and elbow put the wrist there, and the
+        wrist pitch levels the hand (side grasp) or points it down (top grasp); IK refines.
+        """
+        robot = self.robot
+        joints = robot.arms[arm].joints
+        shoulder = p.getLinkState(robot.body, joints[0], computeForwardKinematics=True, physicsClientId=self.client)
+        wrist, _ = p.multiplyTransforms(position, orientation, [-GRASP_OFFSET[0], 0, 0], [0, 0, 0, 1],
+                                        physicsClientId=self.client)
+        base = p.getBasePositionAndOrientation(robot.body, physicsClientId=self.client)[1]
+        rel, _ = p.multiplyTransforms(*p.invertTransform(shoulder[4], base, physicsClientId=self.client),
+                                      wrist, (0, 0, 0, 1), physicsClientId=self.client)
+        h, drop = math.hypot(rel[0], rel[1]), -rel[2]
+        reach = min(math.hypot(h, drop), model.UPPER_ARM + model.FOREARM - 1e-3)
+        bend = math.acos(max(-1.0, min(1.0, (reach ** 2 - model.UPPER_ARM ** 2 - model.FOREARM ** 2)
+                                       / (2 * model.UPPER_ARM * model.FOREARM))))
+        down = np.array(p.getMatrixFromQuaternion(orientation)).reshape(3, 3)[2, 0] < -0.7
+        pan = math.atan2(rel[1], rel[0])
+        out = []
+        for elbow in (bend, -bend):
+            lift = math.atan2(drop, h) - math.atan2(model.FOREARM * math.sin(elbow),
+                                                   model.UPPER_ARM + model.FOREARM * math.cos(elbow))
+            pitch = (math.pi / 2 if down else 0.0) - lift - elbow
+            q = (pan, lift, 0.0, elbow, 0.0, pitch, 0.0)
+            out.append(tuple(min(max(v, lo), hi) for v, lo, hi in zip(q, robot.arms[arm].lower, robot.arms[arm].upper)))
+        return out
+
     def solve(self, arm: str, position: Sequence[float], orientation: Sequence[float],
               seed: Sequence[float] | None = None, collision_free: bool = True,
               randoms: int = 3) -> tuple[float, ...] | None:
@@ -161,7 +191,7 @@ class ArmKinematics:
             if not collision_free:
                 return self._converge(arm, first, position, orientation)
             touched = self.hands.touching_bodies(arm)
-            starts = [first, *SEEDS, *(tuple(self.rng.uniform(arm_idx.lower, arm_idx.upper)) for _ in range(randoms))]
+            starts = [first, *self._elbow_seeds(arm, position, orientation), *SEEDS, *(tuple(self.rng.uniform(arm_idx.lower, arm_idx.upper)) for _ in range(randoms))]
             best, best_clearance = None, -1.0
             for start in starts:
                 q = self._converge(arm, start, position, orientation)
