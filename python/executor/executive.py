@@ -7,6 +7,7 @@ see the robot's own state and what it perceived.
 """
 from __future__ import annotations
 
+import math
 import time as wallclock
 from dataclasses import dataclass, field
 from typing import Any
@@ -14,6 +15,7 @@ from typing import Any
 from .bridge import KnowledgeBase
 from .conditions import FluentRegistry
 from .interpreter import Interpreter
+from .statistics import execution_statistics
 from .tasks import Context, Task, TaskStatus
 from .trace import Trace
 
@@ -40,12 +42,13 @@ class RunResult:
     failure: dict[str, Any] | None
     failures: list[dict[str, Any]] = field(default_factory=list)
     injected_faults: list[dict[str, Any]] = field(default_factory=list)
+    statistics: dict[str, dict[str, Any]] = field(default_factory=dict)
 
     def summary(self) -> dict[str, Any]:
         return {"goal": self.goal, "seed": self.seed, "success": self.success,
                 "sim_time_s": round(self.sim_time_s, 3), "wall_time_s": round(self.wall_time_s, 3),
                 "failures": self.failures, "injected_faults": self.injected_faults,
-                "final_failure": self.failure}
+                "final_failure": self.failure, "statistics": self.statistics}
 
 
 class Executive:
@@ -59,7 +62,8 @@ class Executive:
         self.steps_per_tick = steps_per_tick
         self.percept_period = percept_period
         self.fluents = FluentRegistry(lambda q: kb.holds(Q_BELIEVED, {"Q": q}))
-        self.interpreter = Interpreter(kb, sim.robot, self.fluents, self.perceive_now)
+        self.interpreter = Interpreter(kb, sim.robot, self.fluents, self.perceive_now, lambda: self.odometer)
+        self.odometer = {"base": 0.0, "turn": 0.0, "left": 0.0, "right": 0.0}
         self._next_percept = 0.0
         self._last_state: dict[str, Any] = {}
         self.tick_seconds: list[float] = []
@@ -76,9 +80,20 @@ class Executive:
         state = self.sim.robot.state()
         self.fluents.update_from_state(state)
         current = robot_state_dict(state)
+        self._advance_odometer(current)
         changed = {k: v for k, v in current.items() if self._last_state.get(k) != v}
         self._last_state = current
         self.kb.once(Q_ROBOT_STATE, {"S": changed})
+
+    def _advance_odometer(self, current: dict[str, Any]) -> None:
+        last = self._last_state
+        if not last:
+            return
+        (x0, y0, a0), (x1, y1, a1) = last["base"], current["base"]
+        self.odometer["base"] += math.hypot(x1 - x0, y1 - y0)
+        self.odometer["turn"] += abs(math.atan2(math.sin(a1 - a0), math.cos(a1 - a0)))
+        for arm in ("left", "right"):
+            self.odometer[arm] += math.dist(last["hand_positions"][arm], current["hand_positions"][arm])
 
     def run(self, goal: str, seed: int, time_limit: float = 1800.0, measure_ticks: bool = False) -> RunResult:
         """Achieve ``goal`` (a goal term as text); returns when it ended or time ran out."""
@@ -120,7 +135,10 @@ class Executive:
                          failure=root.failure.to_dict() if root.failure else None,
                          failures=failure_summary(self.trace),
                          injected_faults=[{"kind": f.kind, "time": round(f.time, 3), "detail": f.detail}
-                                          for f in self.sim.injected_faults()])
+                                          for f in self.sim.injected_faults()],
+                         statistics={name: {"duration_s": round(s.duration_s, 3), "count": s.count,
+                                            "sum": round(s.total, 3), "unit": s.unit}
+                                     for name, s in execution_statistics(self.trace).items()})
 
 
 def robot_state_dict(state: Any) -> dict[str, Any]:

@@ -37,11 +37,12 @@ class Interpreter:
     """Makes tasks from plan specs; the ``make`` of the task Context."""
 
     def __init__(self, kb: KnowledgeBase, robot: Robot, fluents: FluentRegistry,
-                 perceive_now: Callable[[], None]) -> None:
+                 perceive_now: Callable[[], None], odometer: Callable[[], dict[str, float]]) -> None:
         self.kb = kb
         self.robot = robot
         self.fluents = fluents
         self.perceive_now = perceive_now
+        self.odometer = odometer
         self.failures_reported = 0
 
     def __call__(self, spec: Any, parent: Task | None) -> Task:
@@ -157,17 +158,20 @@ class Perform(Task):
         self.params = {k: v for k, v in params.items() if v not in (None, "null")}
         self.interpreter = interpreter
         self.handle: Any = None
+        self.odometer_at_start: dict[str, float] = {}
 
     def trace_data(self) -> dict[str, Any]:
         return {"params": self.params}
 
     def end_data(self) -> dict[str, Any]:
-        if self.handle is None or not self.handle.result:
+        """How far the base and the hands moved while this goal ran (Figure 8's sums)."""
+        if not self.odometer_at_start:
             return {}
-        return {"result": {k: round(v, 6) if isinstance(v, float) else v
-                           for k, v in self.handle.result.items()}}
+        now = self.interpreter.odometer()
+        return {"moved": {k: round(now[k] - v, 6) for k, v in self.odometer_at_start.items()}}
 
     def on_start(self, ctx: Context) -> None:
+        self.odometer_at_start = dict(self.interpreter.odometer())
         try:
             self.handle = self.interpreter.robot.start(self.goal, self.params)
         except (ValueError, KeyError, TypeError) as error:

@@ -2,7 +2,8 @@
 
 Per class of basic plan (navigation, turning, left arm, right arm): the time it was
 active, how often it was called, and the distance (m) or angle (degrees) it covered,
-read from the trace's perform records and the results the robot interface reported.
+read from the trace's perform records: each holds how far the base and the hands moved
+while it ran, from the robot's own state.
 """
 from __future__ import annotations
 
@@ -42,25 +43,15 @@ def execution_statistics(trace: Trace) -> dict[str, PlanClassStats]:
         start = starts.get(end.task)
         if start is None:
             continue
-        result = end.data.get("result", {})
+        moved = end.data.get("moved", {})
         for name in plan_classes(start.data["label"], start.data.get("params", {})):
             entry = stats[name]
             entry.count += 1
             entry.duration_s += end.time - start.time
             if name == "navigation":
-                entry.total += float(result.get("distance", 0.0))
+                entry.total += float(moved.get("base", 0.0))
             elif name == "turning":
-                entry.total += math.degrees(abs(float(result.get("angle", 0.0))))
+                entry.total += math.degrees(float(moved.get("turn", 0.0)))
             else:
-                arm = name.split()[0]
-                entry.total += float(result.get(f"{arm}_path_length", result.get("path_length", 0.0)))
+                entry.total += float(moved.get(name.split()[0], 0.0))
     return stats
-
-
-def format_statistics(stats: dict[str, PlanClassStats], total_time: float) -> str:
-    lines = [f"{'plan':<12}{'duration':>12}{'count':>8}{'sum':>12}",
-             f"{'(all)':<12}{total_time:>10.2f} s"]
-    for s in stats.values():
-        unit = "°" if s.unit == "deg" else " m"
-        lines.append(f"{s.name:<12}{s.duration_s:>10.2f} s{s.count:>8}{s.total:>10.2f}{unit}")
-    return "\n".join(lines)

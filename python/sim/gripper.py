@@ -2,7 +2,9 @@
 
 Touch is a contact test on each finger link. A grasp holds only when both fingers really
 touch the same body after the fingers stalled on it; then a constraint fixes the body to
-the wrist so that carrying is stable (friction alone makes PyBullet grasps creep). A door
+the wrist so that carrying is stable (friction alone makes PyBullet grasps creep), and the
+hand no longer collides with it (finger contacts against the constraint made the object
+creep along the closing axis while the base drove); a holding hand reports both touches. A door
 or drawer handle is held by a point constraint, so the door turns about its own hinge as
 the hand pulls. Opening the fingers removes the constraint and the body falls under
 physics. A wet gripper holds nothing (the grasp slips) until it is dried.
@@ -49,8 +51,7 @@ class Hands:
 
     def touch(self, hand: str) -> tuple[bool, bool]:
         """Whether each finger (left, right) touches something other than the robot."""
-        grasp = self.grasps.get(hand)
-        if grasp is not None and grasp.articulated:
+        if hand in self.grasps:
             return (True, True)
         out = []
         for finger in self.robot.arms[hand].fingers:
@@ -94,6 +95,8 @@ class Hands:
             relative: tuple[tuple[float, ...], tuple[float, ...]] = (tuple(child), (0.0, 0.0, 0.0, 1.0))
         else:
             p.changeDynamics(body, -1, activationState=p.ACTIVATION_STATE_DISABLE_SLEEPING, physicsClientId=self.client)
+            for link_a in (*robot.arms[hand].fingers, robot.arms[hand].wrist):
+                p.setCollisionFilterPair(robot.body, body, link_a, -1, 0, physicsClientId=self.client)
             pos, orn = p.getBasePositionAndOrientation(body, physicsClientId=self.client)
             rel_pos, rel_orn = p.multiplyTransforms(inv_pos, inv_orn, pos, orn, physicsClientId=self.client)
             cid = p.createConstraint(robot.body, robot.arms[hand].wrist, body, -1, p.JOINT_FIXED, [0, 0, 0],
@@ -114,6 +117,8 @@ class Hands:
             for finger in self.robot.arms[hand].fingers:
                 p.setCollisionFilterPair(self.robot.body, grasp.body, finger, grasp.link, 1, physicsClientId=self.client)
         else:
+            for link_a in (*self.robot.arms[hand].fingers, self.robot.arms[hand].wrist):
+                p.setCollisionFilterPair(self.robot.body, grasp.body, link_a, -1, 1, physicsClientId=self.client)
             p.changeDynamics(grasp.body, -1, activationState=p.ACTIVATION_STATE_ENABLE_SLEEPING, physicsClientId=self.client)
             p.changeDynamics(grasp.body, -1, activationState=p.ACTIVATION_STATE_WAKE_UP, physicsClientId=self.client)
         return grasp

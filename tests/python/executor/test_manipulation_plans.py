@@ -1,0 +1,43 @@
+"""Manipulation plans of the library, run by the executive in the real simulator."""
+from __future__ import annotations
+
+import pytest
+
+from executor.bridge import KnowledgeBase
+from executor.executive import Executive
+from executor.statistics import execution_statistics
+from executor.trace import Trace
+from sim import FaultProfile, Sim
+
+
+@pytest.fixture(scope="module")
+def kb() -> KnowledgeBase:
+    return KnowledgeBase()
+
+
+@pytest.fixture()
+def sim():
+    world = Sim(seed=1, faults=FaultProfile.none())
+    yield world
+    world.close()
+
+
+def test_switching_the_hot_plate_on_and_off(kb, sim):
+    trace = Trace()
+    executive = Executive(sim, kb, trace)
+    assert executive.run("device_switched(hot_plate, on)", 1, time_limit=60).success
+    assert sim.processes.is_on("hot_plate")
+    assert executive.run("device_switched(hot_plate, off)", 1, time_limit=sim.time + 60).success
+    assert not sim.processes.is_on("hot_plate")
+    stats = execution_statistics(trace)
+    assert stats["navigation"].count >= 1 and stats["navigation"].total > 0.5
+    assert stats["right arm"].count >= 4 and stats["right arm"].total > 0.3
+
+
+def test_a_device_already_on_is_not_switched_again(kb, sim):
+    executive = Executive(sim, kb, Trace())
+    assert executive.run("device_switched(tap, on)", 1, time_limit=60).success
+    trace = Trace()
+    again = Executive(sim, kb, trace).run("device_switched(tap, on)", 1, time_limit=sim.time + 30)
+    assert again.success and sim.processes.is_on("tap")
+    assert [e.data["reason"] for e in trace.of_kind("skip")][:1] == ["goal holds"]
