@@ -17,6 +17,8 @@
 :- use_module(designators).
 :- use_module(kb_messages).
 :- use_module(plans).
+:- use_module(devices).
+:- use_module(executive).
 
 %!  kb_reset is det.
 %

@@ -14,7 +14,7 @@ ensure_swi_home()
 import janus_swi as janus  # noqa: E402  (must follow ensure_swi_home)
 
 KB_FILE = PROJECT_ROOT / "prolog" / "kb.pl"
-EXECUTIVE_FILE = PROJECT_ROOT / "prolog" / "executive.pl"
+
 
 
 class KBError(Exception):
@@ -38,7 +38,7 @@ class KnowledgeBase:
 
     _loaded: set[Path] = set()
 
-    def __init__(self, files: tuple[Path, ...] = (KB_FILE, EXECUTIVE_FILE)) -> None:
+    def __init__(self, files: tuple[Path, ...] = (KB_FILE,)) -> None:
         for file in files:
             if file not in KnowledgeBase._loaded:
                 try:

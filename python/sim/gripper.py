@@ -95,6 +95,7 @@ class Hands:
             relative: tuple[tuple[float, ...], tuple[float, ...]] = (tuple(child), (0.0, 0.0, 0.0, 1.0))
         else:
             p.changeDynamics(body, -1, activationState=p.ACTIVATION_STATE_DISABLE_SLEEPING, physicsClientId=self.client)
+            self.drive(hand, self.opening(hand), 0.01)
             for link_a in (*robot.arms[hand].fingers, robot.arms[hand].wrist):
                 p.setCollisionFilterPair(robot.body, body, link_a, -1, 0, physicsClientId=self.client)
             pos, orn = p.getBasePositionAndOrientation(body, physicsClientId=self.client)

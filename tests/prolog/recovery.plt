@@ -1,0 +1,46 @@
+:- use_module(library(plunit)).
+:- use_module('../../prolog/recovery').
+:- use_module('../../prolog/executive').
+:- use_module('../../prolog/beliefs').
+
+:- begin_tests(recovery, [setup(beliefs_reset), cleanup(beliefs_reset)]).
+
+failure(Kind, _{id: 1, kind: Kind, goal: "gripper", time: 3.0, parameters: _{}}).
+
+test(grip_failure_in_pick_up_is_retried_after_perceiving_again,
+     [true(Steps == [tell(object_moved(desig_1)), achieve(arms_idle), achieve(entity_perceived(desig_1))])]) :-
+    failure(grip_failure, F),
+    recovery_decision(entity_picked_up(desig_1, right), F, 1, retry(seq(Steps))).
+
+test(budget_spent_propagates, [true(D == propagate(seq([])))]) :-
+    failure(grip_failure, F),
+    recovery_decision(entity_picked_up(desig_1, right), F, 3, D).
+
+test(grip_plan_moves_the_arm_away_and_propagates, [true(Steps = [_, achieve(arms_idle)])]) :-
+    failure(grip_failure, F),
+    recovery_decision(entity_gripped(desig_1, left), F, 1, propagate(seq(Steps))).
+
+test(carrying_plan_dries_a_wet_gripper, [true(Steps == [achieve(gripper_dried(left)), achieve(gripper_dried(right))])]) :-
+    failure(grip_failure, F),
+    recovery_decision(entity_transported(desig_1, desig_2), F, 1, retry(seq(Steps))).
+
+test(unknown_kind_of_failure_propagates, [true(D == propagate(seq([])))]) :-
+    failure(hand_unavailable, F),
+    recovery_decision(arms_idle, F, 1, D).
+
+test(failures_become_facts, [true(Kinds == [entity_lost])]) :-
+    beliefs_reset,
+    failure(entity_lost, F),
+    recovery_decision(entity_lifted(desig_1, right), F, 1, _),
+    findall(K, beliefs:failure(_, K, _, _, _), Kinds).
+
+test(decision_crosses_as_a_dict, [true(A-R == retry-null)]) :-
+    failure(location_occupied, F),
+    executive_recovery("entity_put_down(desig_1, desig_2, right)", F, 1, D),
+    get_dict(action, D, A),
+    get_dict(recovery, D, R).
+
+test(every_rule_names_a_known_kind, [true(Bad == [])]) :-
+    findall(K, ( recovery_rule(_, K, _, _), \+ beliefs:failure_kind(K) ), Bad).
+
+:- end_tests(recovery).
