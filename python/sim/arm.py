@@ -25,6 +25,7 @@ if TYPE_CHECKING:
 
 POSITION_TOLERANCE = 0.01
 MARGIN = 0.008
+TOUCH_DEPTH = 0.005  # how far fingers may press into what they touched when a check began
 GOOD_CLEARANCE = 0.03
 ANGLE_TOLERANCE = 0.1
 IDLE = model.IDLE
@@ -232,7 +233,8 @@ class ArmKinematics:
         """True if the arm (at its current teleported joints) or what it holds hits an obstacle.
 
         The fingers may touch `touched` (what they touched before the check began: the object
-        about to be grasped, a door just let go); every other link must keep clear of it."""
+        about to be grasped, a door just let go) up to TOUCH_DEPTH deep, so that a motion can
+        start in contact but not sweep through it; every other link must keep clear of it."""
         held = self.hands.held_body(arm)
         moved = self.hands.place_held(arm) if held is not None else None
         try:
@@ -241,7 +243,7 @@ class ArmKinematics:
             for c in p.getContactPoints(bodyA=self.robot.body, physicsClientId=self.client):
                 if c[3] not in links or c[2] in (held, self.robot.body) or c[8] >= MARGIN:
                     continue
-                if not (c[3] in fingers and c[2] in touched):
+                if not (c[3] in fingers and c[2] in touched and c[8] > -TOUCH_DEPTH):
                     return True
             if held is not None:
                 for c in p.getContactPoints(bodyA=held, physicsClientId=self.client):

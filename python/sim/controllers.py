@@ -8,6 +8,7 @@ moving the arm somewhere else.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -26,7 +27,7 @@ def _limits_ok(lower: tuple[float, ...], upper: tuple[float, ...], angles: list[
     return all(lo - 1e-6 <= q <= hi + 1e-6 for q, lo, hi in zip(angles, lower, upper))
 
 
-def _turning(grasp: str, start_yaw: float, end_yaw: float):
+def _turning(grasp: str, start_yaw: float, end_yaw: float) -> Callable[[float], tuple[float, ...]]:
     """The grasp orientation along a leg that turns the hand from one yaw to another (shortest way)."""
     turn = math.remainder(end_yaw - start_yaw, 2 * math.pi)
     return lambda t: grasp_orientation(grasp, start_yaw + turn * t)
@@ -135,6 +136,18 @@ class ArmGoal:
                 "joints": list(self.robot.model.joint_positions(self.robot.model.arms[self.arm].joints))}
 
 
+def _synchronise(a: ArmMotion, b: ArmMotion) -> None:
+    """Time two arms' trajectories alike, so that hands holding one object keep their distance:
+    segment by segment when both have as many segments, else stretched to the same total."""
+    if len(a.durations) == len(b.durations):
+        a.durations = b.durations = [max(x, y) for x, y in zip(a.durations, b.durations)]
+        return
+    total = max(sum(a.durations), sum(b.durations))
+    for motion in (a, b):
+        scale = total / max(sum(motion.durations), 1e-9)
+        motion.durations = [d * scale for d in motion.durations]
+
+
 class ArmsGoal:
     """Both arms together: succeeds when both do, fails when either fails."""
 
@@ -145,6 +158,7 @@ class ArmsGoal:
             sub["arm"] = arm
             self.goals[arm] = ArmGoal.pose(robot, sub)
         self.done = {arm: False for arm in self.goals}
+        _synchronise(self.goals["left"].motion, self.goals["right"].motion)
 
     def tick(self, dt: float) -> bool:
         for arm, goal in self.goals.items():
