@@ -26,9 +26,9 @@ front of the worktop; its handle is in the middle of its front. Openings are ang
 handle_height(1.0).
 handle_standoff(0.07).          % door thickness and handle posts
 handle_inset(0.06).             % handle from the door's free edge
-door_open_angle(1.45).
+door_open_angle(1.4).
 drawer_open_distance(0.30).
-path_step_angle(0.2).
+path_step_angle(0.175).
 path_step_distance(0.05).
 
 %!  articulation_target(+Part, +Target, -Opening) is det.
@@ -107,9 +107,8 @@ handle_normal(Part, Opening, [NX, NY]) :-
 
 %!  articulation_waypoints(+Part, +Target, -Points) is det.
 %
-%   The handle's positions and facing yaws ([X, Y, Z, Yaw]) from the believed opening to
-%   the Target opening, in steps small enough for the hand to follow the hinge's arc or
-%   the drawer's slide.
+%   The handle's positions and the hand's yaw ([X, Y, Z, Yaw]) from the believed opening
+%   to the Target opening, in steps small enough for the hand to follow the hinge's arc.
 
 articulation_waypoints(Part, Target, Points) :-
     articulation_opening(Part, From),
@@ -119,12 +118,12 @@ articulation_waypoints(Part, Target, Points) :-
     numlist(1, N, Is),
     maplist(waypoint(Part, From, To, N), Is, Points).
 
-%   A waypoint is [X, Y, Z, Yaw]: the handle's position, and the yaw that faces the
-%   handle's face at that opening, so that the hand turns with a door.
+%   A waypoint is [X, Y, Z, Yaw]: the handle's position, and the hand's yaw, which stays
+%   the yaw it gripped the closed door with (the held handle turns freely in the hand).
 waypoint(Part, From, To, N, I, [X, Y, Z, Yaw]) :-
     Opening is From + (To - From)*I/N,
     handle_position(Part, Opening, [X, Y, Z]),
-    handle_normal(Part, Opening, [NX, NY]),
+    handle_normal(Part, 0.0, [NX, NY]),
     Yaw is atan2(-NY, -NX).
 
 %!  articulation_working_pose(+Part, +Target, -Pose) is det.
@@ -135,15 +134,14 @@ waypoint(Part, From, To, N, I, [X, Y, Z, Yaw]) :-
 articulation_working_pose(Part, _Target, [X, Y, Yaw]) :-
     door_geometry(Part, Container, Sign, HU, HV, R), !,
     furniture_pose(Container, [_, _, FYaw]),
-    U is HU + 0.55,
-    V is HV - Sign*(R + 0.15),
+    U is HU + R + 0.19,
+    V is HV - Sign*(R + 0.31),
     furniture_world(Container, U, V, X, Y),
     Yaw is FYaw + pi.
 articulation_working_pose(Part, _Target, [X, Y, Yaw]) :-
     furniture(Part, drawer),
     furniture_size(Part, [D|_]),
     furniture_pose(Part, [_, _, FYaw]),
-    drawer_open_distance(Open),
-    U is D/2 + Open + 0.45,
+    U is D/2 + 0.63,
     furniture_world(Part, U, -0.22, X, Y),
     Yaw is FYaw + pi.

@@ -1,7 +1,7 @@
 :- module(heuristics,
           [ robot_parameter/2           % ?Name, ?Value
           ]).
-:- use_module(library(lists), [member/2, append/3]).
+:- use_module(library(lists), [member/2, append/3, sum_list/2]).
 :- use_module(library(aggregate), [aggregate_all/3]).
 :- use_module(library(apply), [maplist/3, foldl/4, include/3]).
 :- use_module(library(pairs), [pairs_values/2]).
@@ -30,12 +30,18 @@ instance plan_failure(hand_unavailable, Context).
 
 robot_parameter(base_radius, 0.26).
 robot_parameter(shoulder_lateral, 0.22).
-robot_parameter(stand_off, 0.42).            % base centre to a furniture front, m
-robot_parameter(view_distance, 1.0).         % base centre to a place being looked at, m
+robot_parameter(stand_off, 0.43).            % base centre to a furniture front, m
+robot_parameter(table_stand_off, 0.33).      % base centre to a table edge, m
+robot_parameter(handle_approach, 0.12).
+robot_parameter(drop_approach, 0.05).
+robot_parameter(percept_period, 0.5).        % the executive's perception cycle, s
+robot_parameter(view_distance, 0.98).        % base centre to the face of a place it looks at, m
+robot_parameter(table_view_distance, 0.5).
 robot_parameter(camera_height, 1.45).
 robot_parameter(camera_behind_centre, 0.12).
 robot_parameter(finger_velocity, 0.05).      % m/s
 robot_parameter(lift_height, 0.12).
+robot_parameter(lift_height_inside, 0.03).
 robot_parameter(approach_height, 0.10).
 robot_parameter(pose_tolerance, 0.05).
 robot_parameter(yaw_tolerance, 0.1).
@@ -56,6 +62,12 @@ robot_near_pose([X, Y, Yaw]) :-
     ;   Yaw == null -> true
     ;   abs(atan2(sin(Yaw - RYaw), cos(Yaw - RYaw))) =< YTol
     ).
+
+%   empty_hand(?Hand): a hand that holds nothing.
+empty_hand(Hand) :-
+    member(Hand, [left, right]),
+    \+ hand_holding(Hand, _),
+    \+ hand_holding(both, _).
 
 arm_idle(Hand) :-
     robot_state(idle, Idle),
@@ -232,7 +244,10 @@ standing_pose_for_point([X, Y], Hand, [SX, SY, SYaw]) :-
     ->  working_side(Furniture, [X, Y], Normal, FaceDistance)
     ;   throw_failure(location_unreachable, _{point: [X, Y]})
     ),
-    robot_parameter(stand_off, Off),
+    (   furniture(Furniture, table)
+    ->  robot_parameter(table_stand_off, Off)
+    ;   robot_parameter(stand_off, Off)
+    ),
     Normal = [NX, NY],
     D is FaceDistance + Off,
     BX is X + NX*D,
@@ -341,10 +356,16 @@ two_hand_grip(Entity, LeftApproach, RightApproach, LeftGrip, RightGrip, Grasps) 
     ;   throw_failure(location_unreachable, _{entity: Object, hand: both})
     ).
 
+%   lift_position(+Entity, +Hand, -Position, -Grasp): straight up from where the hand
+%   holds the entity: a few centimetres inside a cupboard or drawer, where a board may
+%   be close above, more in the open.
 lift_position(Entity, Hand, [X, Y, Z], Grasp) :-
     entity_object(Entity, Object),
     hand_position(Hand, [X, Y, Z0]),
-    robot_parameter(lift_height, H),
+    (   depth_inside_furniture([X, Y], Depth), Depth > 0.0
+    ->  robot_parameter(lift_height_inside, H)
+    ;   robot_parameter(lift_height, H)
+    ),
     Z is Z0 + H,
     held_grasp(Object, Hand, Grasp).
 
@@ -363,7 +384,7 @@ drop_trajectory(Entity, Hand, [X, Y, Z], [X, Y, ZA], [X, Y, ZP], Grasp) :-
     entity_object(Entity, Object),
     held_grasp(Object, Hand, Grasp),
     grip_height(Object, Grasp, GH),
-    robot_parameter(approach_height, AH),
+    robot_parameter(drop_approach, AH),
     ZP is Z + GH + 0.005,
     ZA is ZP + AH.
 
@@ -381,12 +402,63 @@ two_hand_drop(Entity, [X, Y, Z], LA, RA, L, R, Grasps) :-
     LZA is LZ + AH, RZA is RZ + AH,
     L = [LX, LY, LZ], R = [RX, RY, RZ], LA = [LX, LY, LZA], RA = [RX, RY, RZA].
 
-retreat_position(Hand, Entity, [X, Y, Z], Grasp) :-
+%!  retreat_position(+Hand, +Entity, -Position, -Grasp) is det.
+%
+%   Where the open hand withdraws to after letting go: back along the approach for a
+%   side grasp, up for a top grasp.
+
+retreat_position(Hand, Entity, Position, Grasp) :-
     entity_object(Entity, Object),
-    hand_position(Hand, [X, Y, Z0]),
-    robot_parameter(approach_height, AH),
-    Z is Z0 + AH,
-    held_grasp(Object, Hand, Grasp).
+    hand_position(Hand, [X, Y, Z]),
+    held_grasp(Object, Hand, Grasp),
+    robot_parameter(handle_approach, A),
+    (   grasp_parts(Grasp, side, Yaw), number(Yaw)
+    ->  RX is X - A*cos(Yaw), RY is Y - A*sin(Yaw),
+        Position = [RX, RY, Z]
+    ;   RZ is Z + A,
+        Position = [X, Y, RZ]
+    ).
+
+%!  release_opening(+Entity, -Opening) is det.
+%
+%   How wide to open the fingers to let go: 2 cm wider than the entity.
+
+release_opening(Entity, Opening) :-
+    entity_object(Entity, Object),
+    (   object_property(Object, size, [SX, SY|_]) -> W is min(SX, SY) ; W = 0.07 ),
+    Opening is min(0.12, W + 0.02).
+
+%!  retract_points(+Entity, +Hand, -Out, -Carry, -Grasp) is det.
+%
+%   Withdrawing a lifted entity: straight back along the approach until the hand is out
+%   of the furniture it reached into, then to the carry pose beside the robot (0.3 m in
+%   front of the base, 0.25 m to the arm's side, at 0.95 m), which keeps it upright
+%   while the base drives.
+
+retract_points(Entity, Hand, Out, [CX, CY, CZ], Grasp) :-
+    entity_object(Entity, Object),
+    held_grasp(Object, Hand, Grasp),
+    hand_position(Hand, [X, Y, Z]),
+    (   grasp_parts(Grasp, _, Yaw), number(Yaw) -> true ; robot_base_pose([_, _, Yaw]) ),
+    depth_inside_furniture([X, Y], Depth),
+    Back is Depth + 0.13,
+    OX is X - Back*cos(Yaw),
+    OY is Y - Back*sin(Yaw),
+    Out = [OX, OY, Z],
+    robot_base_pose([BX, BY, BYaw]),
+    (   Hand == left -> Side = 0.25 ; Side = -0.25 ),
+    CX is BX + 0.3*cos(BYaw) - Side*sin(BYaw),
+    CY is BY + 0.3*sin(BYaw) + Side*cos(BYaw),
+    CZ = 0.95.
+
+depth_inside_furniture(XY, Depth) :-
+    (   furniture_at_point(XY, Furniture),
+        \+ furniture(Furniture, table)
+    ->  local_point(Furniture, XY, [U, _]),
+        furniture_size(Furniture, [D|_]),
+        Depth is max(0.0, D/2 - U)
+    ;   Depth = 0.0
+    ).
 
 % ---------------------------------------------------------------------------------------
 % Locations
@@ -423,29 +495,90 @@ location_free([X, Y, Z], Entity) :-
 % Doors and drawers (geometry in articulations.pl)
 
 %   The robot stands beyond the free edge of a door, so the handle lies towards the
-%   arm on the hinge's side; drawers are pulled with the right hand.
+%   arm on the hinge's side; drawers are pulled with the right hand. The hand must be
+%   empty.
 articulation_hand(Part, Hand) :-
-    (   hinge(Part, left) -> Hand = left ; Hand = right ).
+    (   hinge(Part, left) -> Hand = left ; Hand = right ),
+    (   empty_hand(Hand)
+    ->  true
+    ;   throw_failure(hand_unavailable, _{part: Part, hand: Hand})
+    ).
 
+%   perception_deadline(-Time): a moment by which the camera has delivered fresh percepts.
+perception_deadline(Time) :-
+    belief_now(Now),
+    robot_parameter(percept_period, P),
+    Time is Now + 1.2*P.
+
+door(Part) :-
+    articulation(Part, revolute, _).
+
+drawer(Part) :-
+    furniture(Part, drawer).
+
+%   handle_grip(+Part, +Hand, -Approach, -Handle, -Grasp): the handle where the part is
+%   believed to be now, and a point 12 cm in front of it along the closed front's
+%   normal; the hand keeps the yaw of a grasp of the closed front.
 handle_grip(Part, _Hand, [AX, AY, HZ], [HX, HY, HZ], grasp(side, Yaw)) :-
     articulation_opening(Part, Opening),
     handle_position(Part, Opening, [HX, HY, HZ]),
-    handle_normal(Part, Opening, [NX, NY]),
-    robot_parameter(approach_height, A),
+    handle_normal(Part, 0.0, [NX, NY]),
+    robot_parameter(handle_approach, A),
     AX is HX + NX*A,
     AY is HY + NY*A,
     Yaw is atan2(-NY, -NX).
 
+%   handle_retreat(+Part, +Point, -Retreat): back from Point along the closed front's
+%   normal, to let go of a handle.
+handle_retreat(Part, [X, Y, Z|_], [RX, RY, Z]) :-
+    handle_normal(Part, 0.0, [NX, NY]),
+    robot_parameter(handle_approach, A),
+    RX is X + NX*A,
+    RY is Y + NY*A.
+
 %   articulation_path(+Part, +Target, -Via, -End): End is the last waypoint's position;
-%   Via the waypoints before it, and End's yaw is the grasp the hand ends in.
+%   Via the waypoints before it.
 articulation_path(Part, Target, Via, [X, Y, Z]) :-
     articulation_waypoints(Part, Target, Points),
     append(Via, [[X, Y, Z, _]], Points), !.
 
-articulation_end_yaw(Part, Target, Yaw) :-
-    articulation_target(Part, Target, Opening),
-    handle_normal(Part, Opening, [NX, NY]),
-    Yaw is atan2(-NY, -NX).
+%   drawer_pull_pose(+Drawer, +Hand, -Pose): the base stepped back by the rest of the
+%   drawer's travel, from where it stands.
+drawer_pull_pose(Drawer, _Hand, [X, Y, Yaw]) :-
+    robot_base_pose([BX, BY, Yaw]),
+    articulation_opening(Drawer, Opening),
+    articulation_target(Drawer, open, Open),
+    handle_normal(Drawer, 0.0, [NX, NY]),
+    D is Open - Opening,
+    X is BX + NX*D,
+    Y is BY + NY*D.
+
+pulled(Drawer, [X, Y, Z], [PX, PY, Z]) :-
+    articulation_opening(Drawer, Opening),
+    articulation_target(Drawer, open, Open),
+    handle_normal(Drawer, 0.0, [NX, NY]),
+    D is Open - Opening,
+    PX is X + NX*D,
+    PY is Y + NY*D.
+
+%   drawer_push(+Drawer, -Hand, -Pose, -Start, -End, -Grasp): push the drawer's front
+%   shut with the closed fingers of the left hand, beside its handle.
+drawer_push(Drawer, left, [BX, BY, Yaw], [SX, SY, Z], [EX, EY, Z], grasp(side, Yaw)) :-
+    furniture_size(Drawer, [D|_]),
+    furniture_pose(Drawer, [_, _, FYaw]),
+    articulation_opening(Drawer, Opening),
+    drawer_front_height(Drawer, Z),
+    Face is D/2 + 0.023,
+    BU is Face + 0.707,
+    furniture_world(Drawer, BU, 0.0, BX, BY),
+    SU is Face + Opening + 0.085,
+    EU is Face + 0.02,
+    furniture_world(Drawer, SU, -0.22, SX, SY),
+    furniture_world(Drawer, EU, -0.22, EX, EY),
+    Yaw is FYaw + pi.
+
+drawer_front_height(Drawer, Z) :-
+    handle_position(Drawer, 0.0, [_, _, Z]).
 
 door_working_pose(Part, Pose) :-
     articulation_working_pose(Part, any, Pose).
@@ -492,7 +625,7 @@ camera_angles_towards([X, Y, Z], Pan, Tilt) :-
 view_pose(Place, [X, Y, Yaw], Tilt) :-
     view_target(Place, [TX, TY, TZ]),
     view_direction(Place, [TX, TY], A),
-    robot_parameter(view_distance, Dist),
+    view_distance(Place, Dist),
     X is TX + cos(A)*Dist,
     Y is TY + sin(A)*Dist,
     Yaw is A + pi,
@@ -500,18 +633,29 @@ view_pose(Place, [X, Y, Yaw], Tilt) :-
     robot_parameter(camera_behind_centre, CB),
     Tilt is atan2(CH - TZ, Dist + CB).
 
+%   The base stands view_distance from the face it looks at.
+view_distance(Place, Dist) :-
+    robot_parameter(view_distance, D0),
+    (   furniture(Place, table)
+    ->  robot_parameter(table_view_distance, DT),
+        furniture_size(Place, [_, W|_]), Dist is DT + W/2
+    ;   furniture_size(Place, [D|_]), Dist is D0 + D/2
+    ).
+
+%   What to look at: the middle of the levels of a container (the drawer pulled out),
+%   else the top of the furniture.
 view_target(Place, [X, Y, Z]) :-
     furniture(Place, drawer), !,
-    furniture_size(Place, [D|_]),
     articulation_target(Place, open, Open),
-    U is Open + D*0.1,
-    world_point(Place, [U, 0.0], [X, Y]),
-    (   semantic_map:container_region(Place, _, Z, _) -> true ; Z = 0.7 ).
+    world_point(Place, [Open, 0.0], [X, Y]),
+    (   container_region(Place, _, Z, _) -> true ; Z = 0.7 ).
 view_target(Place, [X, Y, Z]) :-
     world_point(Place, [0.0, 0.0], [X, Y]),
     furniture_size(Place, [_, _, H|_]),
-    (   semantic_map:container_region(Place, _, _, _)
-    ->  aggregate_all(max(B), semantic_map:container_region(Place, _, B, _), Z)
+    (   aggregate_all(bag(B), container_region(Place, _, B, _), Bottoms),
+        Bottoms = [_|_]
+    ->  sum_list(Bottoms, Sum), length(Bottoms, N),
+        Z is Sum/N
     ;   Z = H
     ).
 

@@ -142,19 +142,19 @@ object_add(Object, Type, [X, Y, Z, Yaw], Time, Props) :-
     set_place(Object, [X, Y, Z]).
 
 object_update(Object, Type, [X, Y, Z, Yaw], Time, Props) :-
-    retract(belief_(Object, Type, X0, Y0, _, _, _)),
+    once(retract(belief_(Object, Type, X0, Y0, _, _, _))),
     assertz(belief_(Object, Type, X, Y, Z, Yaw, Time)),
     set_properties(Object, Props),
     ancestors(Type, Classes),
     forall(member(C, Classes),
-           ( retract(class_member_(C, Object)),
+           ( once(retract(class_member_(C, Object))),
              asserta(class_member_(C, Object))
            )),
     point_cell(X0, Y0, Key0),
     point_cell(X, Y, Key),
     (   Key0 == Key
     ->  true
-    ;   retract(cell_(Key0, Object)),
+    ;   once(retract(cell_(Key0, Object))),
         assertz(cell_(Key, Object))
     ),
     (   holding_(_, Object, _)

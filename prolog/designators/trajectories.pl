@@ -40,7 +40,7 @@ object is in or on).
 */
 
 approach_far(0.20).
-approach_near(0.10).
+approach_near(0.12).
 lift_height(0.10).
 top_grip_clearance(0.015).      % the grasp frame above the top of a thing gripped from above
 top_grip_reach(0.045).          % and above its bottom, so that the finger tips stop short
@@ -223,16 +223,15 @@ point(P0, P) :-
 
 %!  approach_direction(+Object, -Direction) is det.
 %
-%   Direction `[DX, DY]` (a unit vector) in which a hand moves towards Object: from the
-%   robot's base to it, else into the front of the furniture it is on or in, else +x.
+%   Direction `[DX, DY]` (a unit vector) in which a hand moves towards Object: the
+%   robot's heading (it stands facing the furniture that holds the object, so the hand
+%   goes straight in past door frames and boards), else into the front of the furniture
+%   the object is on or in, else +x.
 
 approach_direction(Object, [DX, DY]) :-
-    object_pose(Object, [X, Y, _, _]),
-    (   robot_base_pose([BX, BY, _]),
-        L is sqrt((X-BX)**2 + (Y-BY)**2),
-        L > 1.0e-6
-    ->  DX is (X-BX)/L,
-        DY is (Y-BY)/L
+    (   robot_base_pose([_, _, Heading])
+    ->  DX is cos(Heading),
+        DY is sin(Heading)
     ;   object_location(Object, Place),
         Place =.. [_, F],
         furniture_pose(F, [_, _, Yaw])

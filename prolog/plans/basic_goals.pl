@@ -25,6 +25,13 @@ plans:plan(robot_at_pose_with_end_vel([X, Y, Yaw], Velocity),
           description: "Drive the base to a pose and arrive still moving, so that a reach can start before the base stops."
         }).
 
+plans:plan(robot_at_pose_slowly([X, Y, Yaw], MaxVelocity),
+    plan{ level: basic_goal,
+          inputs: [pose-[X, Y, Yaw], max_velocity-MaxVelocity],
+          subgoals: perform(base_navigate, _{x: X, y: Y, yaw: Yaw, max_vel: MaxVelocity}),
+          description: "Drive the base slowly, as when it pulls a drawer open with a hand on its handle."
+        }).
+
 plans:plan(robot_turned(Angle),
     plan{ level: basic_goal,
           inputs: [angle-Angle],
@@ -50,6 +57,15 @@ plans:plan(hand_at_pose_via(Hand, Position, Grasp, Via),
           subgoals: perform(arm_pose, _{arm: Hand, position: Position, grasp: Type, yaw: Yaw,
                                         via: Via, planned: @(false)}),
           description: "Move one end effector in straight lines through trajectory points to a position."
+        }).
+
+plans:plan(hand_following_path(Hand, Position, Grasp, Via, MaxVelocity),
+    plan{ level: basic_goal,
+          inputs: [hand-Hand, position-Position, grasp-Grasp, via-Via, max_velocity-MaxVelocity],
+          heuristics: [grasp_parts(Grasp, Type, Yaw)],
+          subgoals: perform(arm_pose, _{arm: Hand, position: Position, grasp: Type, yaw: Yaw,
+                                        via: Via, planned: @(false), max_vel: MaxVelocity}),
+          description: "Move one end effector slowly along trajectory points, as a door's handle along its arc."
         }).
 
 plans:plan(hands_at_pose(Left, Right, Grasps),
@@ -78,6 +94,13 @@ plans:plan(hand_not_gripping_with_end_vel(Hand, Velocity),
           description: "Open the fingers."
         }).
 
+plans:plan(hand_opened_to(Hand, Opening, Velocity),
+    plan{ level: basic_goal,
+          inputs: [hand-Hand, opening-Opening, velocity-Velocity],
+          subgoals: perform(gripper, _{hand: Hand, position: Opening, velocity: Velocity}),
+          description: "Open the fingers to a given opening, as to let go of what they hold."
+        }).
+
 plans:plan(arm_wrist_turned(Hand, Angle),
     plan{ level: basic_goal,
           inputs: [hand-Hand, angle-Angle],
@@ -88,7 +111,7 @@ plans:plan(arm_wrist_turned(Hand, Angle),
 plans:plan(arm_at_idle_pose(Hand),
     plan{ level: basic_goal,
           inputs: [hand-Hand],
-          subgoals: perform(arm_joints, _{arm: Hand, angles: idle}),
+          subgoals: perform(arm_joints, _{arm: Hand, angles: idle, planned: @(true)}),
           description: "Move one arm to its idle pose, safe for driving."
         }).
 

@@ -39,8 +39,8 @@ plans:plan(wrist_turned(Hand, Angle),
 
 plans:plan(arms_idle,
     plan{ level: basic_manipulation,
-          subgoals: seq([achieve(arm_at_idle_pose(left)), achieve(arm_at_idle_pose(right))]),
-          description: "Both arms in their idle pose, safe for driving."
+          subgoals: for_each(empty_hand(Hand), achieve(arm_at_idle_pose(Hand))),
+          description: "The arms that hold nothing in their idle pose, safe for driving; an arm that holds something stays in its carry pose."
         }).
 
 plans:plan(robot_outside_door_range(Door),
@@ -107,6 +107,17 @@ plans:plan(entity_lifted(Entity, both),
           description: "Lift the entity with both hands."
         }).
 
+plans:plan(entity_retracted(Entity, Hand),
+    plan{ level: basic_manipulation,
+          inputs: [entity-Entity, hand-Hand],
+          heuristics: [one_hand(Hand), retract_points(Entity, Hand, Out, Carry, Grasp)],
+          subgoals: monitor(not(touching(Hand)), entity_lost,
+                            seq([ achieve(hand_at_pose_via(Hand, Out, Grasp, [])),
+                                  achieve(hand_at_pose(Hand, Carry, Grasp)) ])),
+          recover: [entity_lost],
+          description: "Withdraw the lifted entity out of the furniture and hold it in the carry pose."
+        }).
+
 plans:plan(entity_dropped(Entity, Hand, Location),
     plan{ level: basic_manipulation,
           inputs: [entity-Entity, hand-Hand, location-Location],
@@ -130,10 +141,14 @@ plans:plan(entity_dropped(Entity, both, Location),
 plans:plan(entity_unhanded(Entity, Hand),
     plan{ level: basic_manipulation,
           inputs: [entity-Entity, hand-Hand],
-          heuristics: [one_hand(Hand), opening_velocity(Hand, V), retreat_position(Hand, Entity, Retreat, Grasp)],
-          subgoals: seq([ achieve(hand_not_gripping_with_end_vel(Hand, V)),
+          heuristics: [ one_hand(Hand),
+                        opening_velocity(Hand, V),
+                        release_opening(Entity, Opening),
+                        retreat_position(Hand, Entity, Retreat, Grasp) ],
+          subgoals: seq([ achieve(hand_opened_to(Hand, Opening, V)),
                           tell(belief_released(Hand)),
-                          achieve(hand_at_pose_via(Hand, Retreat, Grasp, [])) ]),
+                          achieve(hand_at_pose_via(Hand, Retreat, Grasp, [])),
+                          achieve(arm_at_idle_pose(Hand)) ]),
           description: "Open the hand and withdraw it from the entity."
         }).
 
@@ -148,24 +163,80 @@ plans:plan(entity_unhanded(Entity, both),
           description: "Open both hands and withdraw them."
         }).
 
-% Doors and drawers: grip the handle, move it along its articulation, let go.
+% Doors: grip the handle, move it along the hinge's arc, let go, withdraw.
 plans:plan(articulation_at_pos(Part, Position),
     plan{ level: basic_manipulation,
           inputs: [part-Part, position-Position],
-          heuristics: [ articulation_hand(Part, Hand),
+          heuristics: [ door(Part),
+                        articulation_hand(Part, Hand),
                         handle_grip(Part, Hand, Approach, Handle, Grasp),
                         articulation_path(Part, Position, Via, End),
-                        articulation_end_yaw(Part, Position, EndYaw),
+                        handle_retreat(Part, End, Retreat),
                         closing_velocity(Part, V) ],
           subgoals: seq([ achieve(gripper_opened(Hand)),
                           achieve(hand_at_pose(Hand, Approach, Grasp)),
                           achieve(hand_at_pose_via(Hand, Handle, Grasp, [])),
                           achieve(hand_gripping_with_end_vel(Hand, V, 0.0)),
-                          achieve(hand_at_pose_via(Hand, End, grasp(side, EndYaw), Via)),
-                          achieve(hand_not_gripping_with_end_vel(Hand, 0.5)),
-                          achieve(arm_at_idle_pose(Hand)) ]),
+                          achieve(hand_following_path(Hand, End, Grasp, Via, 0.5)),
+                          achieve(gripper_opened(Hand)),
+                          achieve(hand_at_pose_via(Hand, Retreat, Grasp, [])),
+                          achieve(arm_at_idle_pose(Hand)),
+                          achieve(part_observed(Part)) ]),
+          recover: [container_stuck, grip_failure],
+          description: "Turn a door about its hinge by its handle."
+        }).
+
+% Drawers: grip the handle and drive the base back to pull it out (the arm cannot pull
+% that close to its own body); push it shut with the closed fingers of the other hand.
+plans:plan(articulation_at_pos(Drawer, open),
+    plan{ level: basic_manipulation,
+          inputs: [part-Drawer, position-open],
+          heuristics: [ drawer(Drawer),
+                        articulation_hand(Drawer, Hand),
+                        handle_grip(Drawer, Hand, Approach, Handle, Grasp),
+                        drawer_pull_pose(Drawer, Hand, Pull),
+                        handle_retreat(Drawer, Handle, Retreat0),
+                        pulled(Drawer, Retreat0, Retreat),
+                        closing_velocity(Drawer, V) ],
+          subgoals: seq([ achieve(gripper_opened(Hand)),
+                          achieve(hand_at_pose(Hand, Approach, Grasp)),
+                          achieve(hand_at_pose_via(Hand, Handle, Grasp, [])),
+                          achieve(hand_gripping_with_end_vel(Hand, V, 0.0)),
+                          achieve(robot_at_pose_slowly(Pull, 0.1)),
+                          achieve(gripper_opened(Hand)),
+                          achieve(hand_at_pose_via(Hand, Retreat, Grasp, [])),
+                          achieve(arm_at_idle_pose(Hand)),
+                          achieve(part_observed(Drawer)) ]),
+          recover: [container_stuck, grip_failure],
+          description: "Pull a drawer open by its handle, stepping back with it."
+        }).
+
+plans:plan(articulation_at_pos(Drawer, closed),
+    plan{ level: basic_manipulation,
+          inputs: [part-Drawer, position-closed],
+          heuristics: [ drawer(Drawer),
+                        drawer_push(Drawer, Hand, Pose, Start, End, Grasp) ],
+          subgoals: seq([ achieve(arm_at_idle_pose(Hand)),
+                          achieve(robot_at_pose(Pose)),
+                          achieve(gripper_closed(Hand)),
+                          achieve(hand_at_pose(Hand, Start, Grasp)),
+                          achieve(hand_following_path(Hand, End, Grasp, [], 0.5)),
+                          achieve(hand_at_pose_via(Hand, Start, Grasp, [])),
+                          achieve(arm_at_idle_pose(Hand)),
+                          achieve(part_observed(Drawer)) ]),
           recover: [container_stuck],
-          description: "Move a door about its hinge or a drawer along its slide by its handle."
+          description: "Push a drawer shut with the closed fingers."
+        }).
+
+plans:plan(part_observed(Part),
+    plan{ level: basic_manipulation,
+          inputs: [part-Part],
+          heuristics: [ articulation_opening(Part, Opening),
+                        handle_position(Part, Opening, Handle),
+                        perception_deadline(Deadline) ],
+          subgoals: seq([ achieve(camera_looking_at(Handle)),
+                          wait_for(>(time, Deadline)) ]),
+          description: "Look at a door or drawer, so that the beliefs know how far it is open."
         }).
 
 plans:plan(gripper_dried(Hand),
@@ -178,7 +249,6 @@ plans:plan(gripper_dried(Hand),
 plans:holds(entity_gripped(Entity, Hand)) :-
     heuristics:entity_in_hand(Entity, Hand).
 plans:holds(arms_idle) :-
-    heuristics:arm_idle(left),
-    heuristics:arm_idle(right).
+    forall(heuristics:empty_hand(Hand), heuristics:arm_idle(Hand)).
 plans:holds(articulation_at_pos(Part, Position)) :-
     heuristics:articulation_believed_at(Part, Position).
