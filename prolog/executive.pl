@@ -140,6 +140,8 @@ tellable(belief_released(_)).
 tellable(belief_placed(_, _)).
 tellable(object_moved(_)).
 tellable(entity_released(_)).
+tellable(closing_deferred(_)).
+tellable(closing_done(_)).
 
 tell_fact(belief_holding(Hand, Entity)) :-
     heuristics:entity_object(Entity, Object),
@@ -149,6 +151,12 @@ tell_fact(belief_released(Hand)) :-
 tell_fact(belief_placed(Entity, _Point)) :-
     heuristics:entity_object(Entity, Object),
     object_moved(Object).
+tell_fact(closing_deferred(Container)) :-
+    (   heuristics:closing_deferred(Container) -> true
+    ;   assertz(heuristics:closing_deferred(Container))
+    ).
+tell_fact(closing_done(Container)) :-
+    retractall(heuristics:closing_deferred(Container)).
 tell_fact(entity_released(Entity)) :-
     (   designator_reference(Entity, Object),
         hand_holding(Hand, Object)
@@ -224,7 +232,8 @@ executive_reset :-
     beliefs_reset,
     designators_reset,
     retractall(heuristics:designator_memo(_, _)),
-    retractall(heuristics:grip_record(_, _, _, _)).
+    retractall(heuristics:grip_record(_, _, _, _)),
+    retractall(heuristics:closing_deferred(_)).
 
 %!  plan_dict(+Plan, -Dict) is det.
 %

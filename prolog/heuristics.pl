@@ -327,11 +327,33 @@ grip_trajectory(Entity, Hand, Approach, Grip, Grasp) :-
     ;   throw_failure(location_unreachable, _{entity: Object, hand: Hand})
     ).
 
+%   The grasp is kept relative to the robot's heading, as the hand holds the entity
+%   in the robot's own frame while the base turns.
 record_grip(Object, Hand, Grasp, [_, _, GZ]) :-
     object_pose(Object, [_, _, OZ|_]),
     DZ is GZ - OZ,
+    relative_grasp(Grasp, Relative),
     retractall(grip_record(Object, _, _, _)),
-    assertz(grip_record(Object, Hand, Grasp, DZ)).
+    assertz(grip_record(Object, Hand, Relative, DZ)).
+
+relative_grasp(L-R, RL-RR) :- !,
+    relative_grasp(L, RL),
+    relative_grasp(R, RR).
+relative_grasp(grasp(Type, Yaw), grasp(Type, Relative)) :-
+    number(Yaw),
+    robot_base_pose([_, _, Heading]), !,
+    Relative is Yaw - Heading.
+relative_grasp(Grasp, Grasp).
+
+absolute_grasp(L-R, AL-AR) :- !,
+    absolute_grasp(L, AL),
+    absolute_grasp(R, AR).
+absolute_grasp(grasp(Type, Relative), grasp(Type, Yaw)) :-
+    number(Relative),
+    robot_base_pose([_, _, Heading]), !,
+    Yaw0 is Relative + Heading,
+    Yaw is atan2(sin(Yaw0), cos(Yaw0)).
+absolute_grasp(Grasp, Grasp).
 
 %   grip_height(+Object, +Grasp, -Height): the grip above the object's bottom.
 grip_height(Object, _Grasp, Height) :-
@@ -377,8 +399,13 @@ two_hand_lift(Entity, [LX, LY, LZ], [RX, RY, RZ], Grasps) :-
     robot_parameter(lift_height, H),
     LZ is LZ0 + H, RZ is RZ0 + H.
 
+%   held_grasp(+Object, +Hand, -Grasp): the grasp the hand holds Object with, as a
+%   grasp term for the robot's heading now.
 held_grasp(Object, _Hand, Grasp) :-
-    (   grip_record(Object, _, Grasp0, _) -> Grasp = Grasp0 ; Grasp = top ).
+    (   grip_record(Object, _, Relative, _)
+    ->  absolute_grasp(Relative, Grasp)
+    ;   Grasp = top
+    ).
 
 drop_trajectory(Entity, Hand, [X, Y, Z], [X, Y, ZA], [X, Y, ZP], Grasp) :-
     entity_object(Entity, Object),
@@ -504,11 +531,24 @@ articulation_hand(Part, Hand) :-
     ;   throw_failure(hand_unavailable, _{part: Part, hand: Hand})
     ).
 
+%   expected_opening(+Part, +Expected, -Opening): believed, or the opening of a target.
+expected_opening(Part, believed, Opening) :- !,
+    articulation_opening(Part, Opening).
+expected_opening(Part, Target, Opening) :-
+    articulation_target(Part, Target, Opening).
+
 %   perception_deadline(-Time): a moment by which the camera has delivered fresh percepts.
 perception_deadline(Time) :-
     belief_now(Now),
     robot_parameter(percept_period, P),
     Time is Now + 1.2*P.
+
+%   closing_hand_free(+Part): the hand that moves Part is free.
+closing_hand_free(Part) :-
+    catch(articulation_hand(Part, _), plan_failure(hand_unavailable, _), fail).
+
+%   closing_deferred(?Container): a container left open for a plan above to close.
+:- dynamic closing_deferred/1.
 
 door(Part) :-
     articulation(Part, revolute, _).
@@ -527,6 +567,13 @@ handle_grip(Part, _Hand, [AX, AY, HZ], [HX, HY, HZ], grasp(side, Yaw)) :-
     AX is HX + NX*A,
     AY is HY + NY*A,
     Yaw is atan2(-NY, -NX).
+
+%   handle_pregrasp_opening(+Part, -Opening): how wide the fingers open to take the
+%   handle: with a door open, the closing axis is nearly the door's normal, and a finger
+%   opened wide would sit in the door.
+handle_pregrasp_opening(Part, Opening) :-
+    articulation_opening(Part, Now),
+    (   door(Part), Now >= 0.3 -> Opening = 0.05 ; Opening = 0.1 ).
 
 %   handle_retreat(+Part, +Point, -Retreat): back from Point along the closed front's
 %   normal, to let go of a handle.

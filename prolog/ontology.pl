@@ -104,7 +104,7 @@ has(person, hands, none).
 
 % Dishes.
 has(dishes, material, ceramic).
-has(plate, size, [0.24, 0.24, 0.02]).
+has(plate, size, [0.24, 0.24, 0.025]).
 has(plate, mass, 0.4).
 has(plate, grasp, pinch).
 has(plate, grasp_approaches, [top]).
@@ -125,15 +125,15 @@ has(glass, grasp_approaches, [side]).
 has(cutlery, material, steel).
 has(cutlery, grasp, pinch).
 has(cutlery, grasp_approaches, [top]).
-has(fork, size, [0.19, 0.025, 0.015]).
+has(fork, size, [0.19, 0.025, 0.02]).
 has(fork, mass, 0.04).
-has(knife, size, [0.21, 0.02, 0.01]).
-has(knife, mass, 0.06).
-has(spoon, size, [0.18, 0.035, 0.015]).
+has(knife, size, [0.21, 0.02, 0.02]).
+has(knife, mass, 0.05).
+has(spoon, size, [0.18, 0.035, 0.02]).
 has(spoon, mass, 0.04).
 
 % Cookware.
-has(cooking_pot, size, [0.25, 0.25, 0.15]).
+has(cooking_pot, size, [0.22, 0.22, 0.14]).
 has(cooking_pot, mass, 1.2).
 has(cooking_pot, material, steel).
 has(cooking_pot, contain_liquid, true).
@@ -143,8 +143,8 @@ has(colander, size, [0.24, 0.24, 0.10]).
 has(colander, mass, 0.4).
 has(colander, material, plastic).
 has(colander, grasp_approaches, [side]).
-has(wooden_spoon, size, [0.30, 0.05, 0.02]).
-has(wooden_spoon, mass, 0.05).
+has(wooden_spoon, size, [0.30, 0.04, 0.02]).
+has(wooden_spoon, mass, 0.06).
 has(wooden_spoon, material, wood).
 has(wooden_spoon, grasp, pinch).
 has(wooden_spoon, grasp_approaches, [top]).
@@ -152,7 +152,7 @@ has(wooden_spoon, grasp_approaches, [top]).
 % Food.
 has(pasta, needs_tool, wooden_spoon).
 has(pasta, hands, none).
-has(pasta_package, size, [0.07, 0.18, 0.04]).
+has(pasta_package, size, [0.06, 0.12, 0.20]).
 has(pasta_package, mass, 0.5).
 has(pasta_package, material, cardboard).
 has(pasta_package, grasp_approaches, [top, side]).

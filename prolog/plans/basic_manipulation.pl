@@ -170,10 +170,12 @@ plans:plan(articulation_at_pos(Part, Position),
           heuristics: [ door(Part),
                         articulation_hand(Part, Hand),
                         handle_grip(Part, Hand, Approach, Handle, Grasp),
+                        handle_pregrasp_opening(Part, Opening),
+                        opening_velocity(Hand, FingerVelocity),
                         articulation_path(Part, Position, Via, End),
                         handle_retreat(Part, End, Retreat),
                         closing_velocity(Part, V) ],
-          subgoals: seq([ achieve(gripper_opened(Hand)),
+          subgoals: seq([ achieve(hand_opened_to(Hand, Opening, FingerVelocity)),
                           achieve(hand_at_pose(Hand, Approach, Grasp)),
                           achieve(hand_at_pose_via(Hand, Handle, Grasp, [])),
                           achieve(hand_gripping_with_end_vel(Hand, V, 0.0)),
@@ -181,7 +183,7 @@ plans:plan(articulation_at_pos(Part, Position),
                           achieve(gripper_opened(Hand)),
                           achieve(hand_at_pose_via(Hand, Retreat, Grasp, [])),
                           achieve(arm_at_idle_pose(Hand)),
-                          achieve(part_observed(Part)) ]),
+                          achieve(part_observed(Part, Position)) ]),
           recover: [container_stuck, grip_failure],
           description: "Turn a door about its hinge by its handle."
         }).
@@ -206,7 +208,7 @@ plans:plan(articulation_at_pos(Drawer, open),
                           achieve(gripper_opened(Hand)),
                           achieve(hand_at_pose_via(Hand, Retreat, Grasp, [])),
                           achieve(arm_at_idle_pose(Hand)),
-                          achieve(part_observed(Drawer)) ]),
+                          achieve(part_observed(Drawer, open)) ]),
           recover: [container_stuck, grip_failure],
           description: "Pull a drawer open by its handle, stepping back with it."
         }).
@@ -223,20 +225,20 @@ plans:plan(articulation_at_pos(Drawer, closed),
                           achieve(hand_following_path(Hand, End, Grasp, [], 0.5)),
                           achieve(hand_at_pose_via(Hand, Start, Grasp, [])),
                           achieve(arm_at_idle_pose(Hand)),
-                          achieve(part_observed(Drawer)) ]),
+                          achieve(part_observed(Drawer, closed)) ]),
           recover: [container_stuck],
           description: "Push a drawer shut with the closed fingers."
         }).
 
-plans:plan(part_observed(Part),
+plans:plan(part_observed(Part, Expected),
     plan{ level: basic_manipulation,
-          inputs: [part-Part],
-          heuristics: [ articulation_opening(Part, Opening),
+          inputs: [part-Part, expected-Expected],
+          heuristics: [ expected_opening(Part, Expected, Opening),
                         handle_position(Part, Opening, Handle),
                         perception_deadline(Deadline) ],
           subgoals: seq([ achieve(camera_looking_at(Handle)),
                           wait_for(>(time, Deadline)) ]),
-          description: "Look at a door or drawer, so that the beliefs know how far it is open."
+          description: "Look at where a door's or drawer's handle should be (as believed, or open, or closed), so that the beliefs know how far it is open."
         }).
 
 plans:plan(gripper_dried(Hand),

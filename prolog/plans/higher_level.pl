@@ -49,9 +49,35 @@ plans:plan(entity_picked_up(Entity, Hand),
                           achieve(entity_gripped(Entity, Hand)),
                           achieve(entity_lifted(Entity, Hand)),
                           achieve(entity_retracted(Entity, Hand)) ]),
-          cleanup: [entity_closed(Container)],
+          cleanup: [container_tidied(Container)],
           recover: [entity_lost, grip_failure],
           description: "Search the entity described by the designator. If it is already gripped do nothing; otherwise grip and lift it at a suitable location."
+        }).
+
+% Stabilising the world after taking something out: close the container when a hand
+% that can close it is free; else leave the closing to the plan above, which knows when
+% the hands are free again (paper, Sequential Composition).
+plans:plan(container_tidied(Container),
+    plan{ level: higher_level,
+          inputs: [container-Container],
+          heuristics: [container_part(Container, Part), closing_hand_free(Part)],
+          subgoals: achieve(entity_closed(Container)),
+          description: "Close the container the entity was taken from."
+        }).
+
+plans:plan(container_tidied(Container),
+    plan{ level: higher_level,
+          inputs: [container-Container],
+          subgoals: tell(closing_deferred(Container)),
+          description: "No hand is free to close the container: leave it to the plan above."
+        }).
+
+plans:plan(deferred_containers_closed,
+    plan{ level: higher_level,
+          subgoals: for_each(closing_deferred(Container),
+                             seq([ achieve(entity_closed(Container)),
+                                   tell(closing_done(Container)) ])),
+          description: "Close the containers that were left open while the hands were full."
         }).
 
 plans:plan(entity_put_down(Entity, Location, Hand),
@@ -79,6 +105,7 @@ plans:plan(entity_transported(Entity, Location),
           heuristics: [carry_hand(Entity, Location, Hand)],
           subgoals: seq([ achieve(entity_picked_up(Entity, Hand)),
                           achieve(entity_put_down(Entity, Location, Hand)) ]),
+          cleanup: [deferred_containers_closed],
           recover: [grip_failure, entity_lost, location_occupied, navigation_blocked],
           description: "Carry a perceived entity to a location with the hand that suits both ends."
         }).
@@ -107,7 +134,7 @@ plans:plan(entity_opened(Container),
           heuristics: [container_part(Container, Part)],
           prepare: [arms_idle],
           subgoals: seq([ achieve(robot_outside_door_range(Part)),
-                          achieve(part_observed(Part)),
+                          achieve(part_observed(Part, believed)),
                           achieve(articulation_at_pos(Part, open)) ]),
           recover: [container_stuck],
           description: "Open a cupboard, dishwasher or drawer by its door or front."
@@ -119,7 +146,7 @@ plans:plan(entity_closed(Container),
           heuristics: [container_part(Container, Part)],
           prepare: [arms_idle],
           subgoals: seq([ achieve(robot_outside_door_range(Part)),
-                          achieve(part_observed(Part)),
+                          achieve(part_observed(Part, believed)),
                           achieve(articulation_at_pos(Part, closed)) ]),
           recover: [container_stuck],
           description: "Close a cupboard, dishwasher or drawer again."
@@ -135,3 +162,10 @@ plans:holds(entity_opened(Container)) :-
     heuristics:container_open_or_none(Container).
 plans:holds(entity_closed(Container)) :-
     heuristics:container_closed_or_none(Container).
+plans:holds(container_tidied(Container)) :-
+    (   heuristics:container_closed_or_none(Container)
+    ->  true
+    ;   heuristics:closing_deferred(Container)
+    ).
+plans:holds(deferred_containers_closed) :-
+    \+ heuristics:closing_deferred(_).

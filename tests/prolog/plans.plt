@@ -18,7 +18,8 @@ test(lift_monitors_entity_lost, [nondet, true(Kind == entity_lost)]) :-
     plan_slot(entity_lifted, monitor, [Kind-_|_]).
 
 test(subgoals_of_pick_up, true(Subs == [enclosing_entity_opened, entity_closed, entity_gripped,
-                                        entity_lifted, perceive, robot_at_pose_with_end_vel])) :-
+                                        entity_lifted, entity_retracted, perceive,
+                                        robot_at_pose_with_end_vel])) :-
     findall(S, subgoal_of(entity_picked_up, S), Subs).
 
 test(set_the_table_hierarchy_is_deep, true(Depth >= 7)) :-

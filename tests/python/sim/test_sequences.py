@@ -23,6 +23,10 @@ HANDLE_RADIUS = 0.54          # door width - 0.06, measured from the hinge along
 HANDLE_OUT = 0.07             # door thickness 0.02 + handle standoff 0.05
 HANDLE_Z = 1.0
 DOOR_STAND = (3.75, 2.8)      # base for opening/closing: hinge + (-0.85, -0.73), right arm
+# Left arm on the same door: face +x from hinge + (-0.65, -0.83), 1.05 m from the hinge (the swept
+# quarter disc is 0.6 + base 0.26); a cup carried in the right hand stays south, out of the swing.
+LEFT_DOOR_STAND = (HINGE[0] - 0.65, HINGE[1] - 0.83, 0.0)
+LEFT_DOOR_TURN = (HINGE[0] - 0.8, HINGE[1] - 0.78)   # turn to yaw 0 here first, clear of the door
 OPENED = 1.4
 DRAWER_HANDLE = (2.0, 3.307, 0.72)
 TABLE_TOP = 0.74
@@ -57,17 +61,36 @@ def idle(sim: Sim, arm: str) -> None:
     ok(run(sim, "arm_joints", {"arm": arm, "angles": "idle", "planned": True}))
 
 
-def pull_door(sim: Sim, start: float, end: float) -> None:
-    """Grip the handle at `start`, carry it along the hinge arc to `end`, let go, arm idle."""
-    gripper(sim, "right", 0.1)
-    ok(run(sim, "arm_pose", side("right", door_handle(start, 0.12))))
-    ok(run(sim, "arm_pose", side("right", door_handle(start), planned=False)))
-    assert gripper(sim, "right", 0.0, 0.05)["holding"]
+def pull_door(sim: Sim, start: float, end: float, arm: str = "right") -> None:
+    """Grip the handle at `start`, carry it along the hinge arc to `end`, let go, arm idle.
+
+    The fingers open to 0.1 only at a door near closed. With the door open the closing axis (x) is
+    nearly the door's normal, and a finger 0.05 out from the bar (0.05 off the face) would sit in
+    the door: there they open to 0.05, and the hand backs off along the door, away from the hinge
+    (straight back along -y it would drag the bar with the inner finger)."""
+    def opening(angle: float) -> float:
+        return 0.1 if angle < 0.3 else 0.05
+
+    def back_off(angle: float) -> list[float]:
+        x, y, z = door_handle(angle)
+        if angle < 0.3:
+            return [x, y - 0.12, z]
+        return [x - 0.12 * math.cos(angle), y - 0.12 * math.sin(angle), z]
+
+    gripper(sim, arm, opening(start))
+    ok(run(sim, "arm_pose", side(arm, door_handle(start, 0.12))))
+    ok(run(sim, "arm_pose", side(arm, door_handle(start), planned=False)))
+    assert gripper(sim, arm, 0.0, 0.05)["holding"]
     via = [door_handle(start + (end - start) * k / 8) for k in range(1, 8)]
-    ok(run(sim, "arm_pose", side("right", door_handle(end), via=via, planned=False, max_vel=0.5)))
-    assert not gripper(sim, "right", 0.1)["holding"]
-    ok(run(sim, "arm_pose", side("right", door_handle(end, 0.12), planned=False)))
-    idle(sim, "right")
+    ok(run(sim, "arm_pose", side(arm, door_handle(end), via=via, planned=False, max_vel=0.5)))
+    assert not gripper(sim, arm, opening(end))["holding"]
+    ok(run(sim, "arm_pose", side(arm, back_off(end), planned=False)))
+    idle(sim, arm)
+
+
+def door_angle(sim: Sim, pan: float, tilt: float) -> float:
+    ok(run(sim, "camera", {"pan": pan, "tilt": tilt}))
+    return next(x for x in sim.perceive() if x.name == "cupboard_door").properties["angle"]
 
 
 def open_door(sim: Sim) -> None:
@@ -122,12 +145,8 @@ def test_close_cupboard_door_by_handle(sim):
     assert abs(sim.part_position("cupboard_door")) < 0.1
 
 
-def test_cup_from_cupboard_shelf_to_table(sim):
-    open_door(sim)
-    ok(run(sim, "base_navigate", {"x": 4.3, "y": 2.55, "yaw": FACING}))
-    ok(run(sim, "camera", {"pan": 0.0, "tilt": 0.55}))
-    seen = [x for x in sim.perceive() if x.type in ("cup", "plate")]
-    assert sorted(x.type for x in seen) == ["cup", "cup", "plate", "plate"]
+def take_cup_from_shelf(sim: Sim) -> None:
+    """cup_red from the open cupboard into the right hand's carry pose."""
     # cup_red: cupboard offset (0, -0.14) on the board at 0.9 -> (4.16, 3.755); side grasp at z 0.9 + 0.05
     cup = (4.16, 3.755, 0.95)
     ok(run(sim, "base_navigate", {"x": cup[0] - SHOULDER, "y": 3.53 - 0.43, "yaw": FACING}))
@@ -139,6 +158,9 @@ def test_cup_from_cupboard_shelf_to_table(sim):
     ok(run(sim, "arm_pose", side("right", [cup[0], 3.40, cup[2] + 0.03], planned=False)))
     base = sim.robot.state().base
     ok(run(sim, "arm_pose", side("right", [base.x + 0.25, base.y + 0.3, 0.95])))
+
+
+def cup_to_table(sim: Sim) -> None:
     target = (2.67, 1.03, TABLE_TOP + 0.05 + 0.01)
     ok(run(sim, "base_navigate", {"x": target[0] - SHOULDER, "y": SEAT_SOUTH_Y, "yaw": FACING}))
     place(sim, "right", side, target, above=0.05, back=0.12, opening=0.1)
@@ -146,6 +168,16 @@ def test_cup_from_cupboard_shelf_to_table(sim):
     position, orientation = pose_of(sim, "cup_red")
     assert math.dist(position[:2], target[:2]) < 0.03 and abs(position[2] - TABLE_TOP) < 0.01
     assert upright(orientation)
+
+
+def test_cup_from_cupboard_shelf_to_table(sim):
+    open_door(sim)
+    ok(run(sim, "base_navigate", {"x": 4.3, "y": 2.55, "yaw": FACING}))
+    ok(run(sim, "camera", {"pan": 0.0, "tilt": 0.55}))
+    seen = [x for x in sim.perceive() if x.type in ("cup", "plate")]
+    assert sorted(x.type for x in seen) == ["cup", "cup", "plate", "plate"]
+    take_cup_from_shelf(sim)
+    cup_to_table(sim)
 
 
 def test_fork_from_drawer_to_table(sim):
@@ -218,3 +250,28 @@ def test_pot_with_both_hands_onto_hot_plate(sim):
     position, orientation = pose_of(sim, "cooking_pot")
     assert math.dist(position[:2], (2.7, 3.68)) < 0.03 and abs(position[2] - plate_top) < 0.01
     assert upright(orientation)
+
+
+def to_left_door_stand(sim: Sim) -> None:
+    ok(run(sim, "base_navigate", {"x": LEFT_DOOR_TURN[0], "y": LEFT_DOOR_TURN[1], "yaw": LEFT_DOOR_STAND[2]}))
+    ok(run(sim, "base_navigate", dict(zip(("x", "y", "yaw"), LEFT_DOOR_STAND))))
+
+
+def test_close_cupboard_door_with_left_arm_while_holding_cup(sim):
+    open_door(sim)
+    take_cup_from_shelf(sim)
+    to_left_door_stand(sim)
+    pull_door(sim, door_angle(sim, 0.4, 0.5), 0.0, arm="left")
+    sim.step(120)
+    assert abs(sim.part_position("cupboard_door")) < 0.1
+    assert sim.robot.hands.held_body("right") == sim.object_named("cup_red").body
+    assert upright(pose_of(sim, "cup_red")[1])
+    cup_to_table(sim)
+
+
+def test_open_cupboard_door_with_left_arm(sim):
+    to_left_door_stand(sim)
+    pull_door(sim, 0.0, OPENED, arm="left")
+    sim.step(120)
+    assert sim.part_position("cupboard_door") > 1.3
+    assert sim.robot.state().idle["left"]
