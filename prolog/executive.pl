@@ -157,13 +157,15 @@ tell_fact(closing_deferred(Container)) :-
     ).
 tell_fact(closing_done(Container)) :-
     retractall(heuristics:closing_deferred(Container)).
-tell_fact(entity_released(Entity)) :-
+tell_fact(entity_released(Entity0)) :-
+    heuristics:designator_id(Entity0, Entity),
     (   designator_reference(Entity, Object),
         hand_holding(Hand, Object)
     ->  belief_released(Hand)
     ;   true
     ).
-tell_fact(object_moved(Entity)) :-
+tell_fact(object_moved(Entity0)) :-
+    heuristics:designator_id(Entity0, Entity),
     (   designator_reference(Entity, Object)
     ->  object_moved(Object)
     ;   true

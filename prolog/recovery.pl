@@ -35,6 +35,7 @@ recovery_rule(entity_picked_up, entity_lost, 2,
                          achieve(entity_perceived(goal_arg(1)))]))).
 recovery_rule(entity_picked_up, navigation_blocked, 2, retry(seq([]))).
 recovery_rule(entity_put_down, location_occupied, 3, retry(seq([]))).
+recovery_rule(entity_unhanded, grip_failure, 2, retry(seq([]))).
 recovery_rule(entity_put_down, navigation_blocked, 2, retry(seq([]))).
 recovery_rule(entity_transported, grip_failure, 1,
               retry(seq([achieve(gripper_dried(left)), achieve(gripper_dried(right))]))).
