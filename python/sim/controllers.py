@@ -187,10 +187,24 @@ class GripperGoal:
         self.timeout = 2.0 + abs(self.target - start) / max(self.velocity, 1e-3)
         self.stalled = 0.0
         self.holding: str | None = None
-        if not self.closing:
-            robot.release(self.hand)
+        self.released = None if self.closing else robot.hands.release(self.hand, restore=False)
+
+    def _restore(self) -> None:
+        if self.released is not None:
+            self.robot.hands.restore_collisions(self.hand, self.released)
+            self.released = None
 
     def tick(self, dt: float) -> bool:
+        try:
+            done = self._tick(dt)
+        except GoalError:
+            self._restore()
+            raise
+        if done:
+            self._restore()
+        return done
+
+    def _tick(self, dt: float) -> bool:
         robot, hands = self.robot, self.robot.hands
         self.elapsed += dt
         opening = hands.opening(self.hand)

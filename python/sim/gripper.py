@@ -108,12 +108,22 @@ class Hands:
         self.grasps[hand] = grasp
         return grasp
 
-    def release(self, hand: str) -> Grasp | None:
-        """Remove a hand's grasp constraint (the body falls or the door stays where it is)."""
+    def release(self, hand: str, restore: bool = True) -> Grasp | None:
+        """Remove a hand's grasp constraint (the body falls or the door stays where it is).
+
+        With `restore=False` the fingers stay free of the released body until
+        `restore_collisions` is called: opening fingers that drifted into a held body
+        while it did not collide with them must first get out of it."""
         grasp = self.grasps.pop(hand, None)
         if grasp is None:
             return None
         p.removeConstraint(grasp.constraint, physicsClientId=self.client)
+        if restore:
+            self.restore_collisions(hand, grasp)
+        return grasp
+
+    def restore_collisions(self, hand: str, grasp: Grasp) -> None:
+        """Let the fingers (and the wrist) collide with a released body again."""
         if grasp.articulated:
             for finger in self.robot.arms[hand].fingers:
                 p.setCollisionFilterPair(self.robot.body, grasp.body, finger, grasp.link, 1, physicsClientId=self.client)
