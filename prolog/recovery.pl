@@ -21,6 +21,10 @@ a wet gripper when picking up failed to grip twice.
 %   Recovery is retry(Plan), return or propagate(Plan), allowed for Budget attempts.
 %   Plan may mention the goal's arguments through goal_arg(N).
 
+% A planned arm motion that found no path is planned again: the planner samples, and a
+% second search from the same start often succeeds.
+recovery_rule(hand_at_pose, location_unreachable, 2, retry(seq([]))).
+recovery_rule(arm_at_idle_pose, location_unreachable, 2, retry(seq([]))).
 recovery_rule(entity_gripped, grip_failure, 1,
               propagate(seq([tell(belief_released(goal_arg(2))),
                              achieve(arms_idle)]))).
