@@ -4,7 +4,8 @@
             articulation_waypoints/3,     % +Part, +Target, -Points
             articulation_working_pose/3,  % +Part, +Target, -[X, Y, Yaw]
             articulation_target/3,        % +Part, +Target, -Opening
-            articulation_opening/2        % +Part, -Opening
+            articulation_opening/2,       % +Part, -Opening
+            clear_of_open_doors/1         % +[X, Y, Yaw]
           ]).
 :- use_module(library(lists), [numlist/3]).
 :- use_module(library(apply), [maplist/3]).
@@ -145,3 +146,23 @@ articulation_working_pose(Part, _Target, [X, Y, Yaw]) :-
     U is D/2 + 0.63,
     furniture_world(Part, U, -0.22, X, Y),
     Yaw is FYaw + pi.
+
+%!  clear_of_open_doors(+Pose) is semidet.
+%
+%   A base at Pose keeps clear of every door believed open, as the door stands now.
+
+clear_of_open_doors([X, Y|_]) :-
+    forall(( door_geometry(Door, Container, _, HU, HV, _),
+             part_state(Door, state, open) ),
+           ( furniture_world(Container, HU, HV, HX, HY),
+             articulation_opening(Door, Opening),
+             handle_position(Door, Opening, [EX, EY, _]),
+             segment_distance([X, Y], [HX, HY], [EX, EY], D),
+             D > 0.26 + 0.05 )).
+
+segment_distance([PX, PY], [AX, AY], [BX, BY], D) :-
+    DX is BX - AX, DY is BY - AY,
+    L2 is DX*DX + DY*DY,
+    T is max(0.0, min(1.0, ((PX - AX)*DX + (PY - AY)*DY) / max(L2, 1.0e-9))),
+    CX is AX + T*DX, CY is AY + T*DY,
+    D is sqrt((PX - CX)**2 + (PY - CY)**2).

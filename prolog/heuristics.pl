@@ -194,8 +194,9 @@ hand_can_grip(Hand, Object) :-
 %!  carry_hand(+Entity, +Location, -Hand) is det.
 %
 %   The carrying plan's choice of hand, from both ends: among the hands that can grip
-%   the entity, the one whose standing poses for picking and for placing lie closest
-%   together, so that the robot drives least between them.
+%   the entity from a standing pose clear of open doors, the one whose standing poses
+%   for picking and for placing lie closest together, so that the robot drives least
+%   between them.
 
 carry_hand(Entity, Location, Hand) :-
     entity_object(Entity, Object),
@@ -210,13 +211,14 @@ carry_hand(Entity, Location, Hand) :-
                   hand_travel_cost(Entity, Location, H, Cost) ),
                 Costed),
         (   Costed == []
-        ->  Hands = [Hand|_]
+        ->  throw_failure(location_unreachable, _{entity: Object, reason: "no hand can both pick and place it"})
         ;   keysort(Costed, [_-Hand|_])
         )
     ).
 
 hand_travel_cost(Entity, Location, Hand, Cost) :-
-    catch(( grip_standing_pose(Entity, Hand, [X1, Y1, _]),
+    catch(( grip_standing_pose(Entity, Hand, [X1, Y1, Yaw1]),
+            clear_of_open_doors([X1, Y1, Yaw1]),
             location_point(Location, Entity, Point),
             put_down_standing_pose(Point, Hand, [X2, Y2, _]) ), plan_failure(_, _), fail),
     hypot(X1 - X2, Y1 - Y2, Cost).
