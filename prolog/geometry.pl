@@ -60,6 +60,8 @@ geometry_connected :-
 %   Answer (`true`, `false` or `unknown`) to Query, one of
 %
 %     - reachable(+Arm, +[X,Y,Z], +Grasp): from the robot's current base pose
+%     - within_reach(+Arm, +[X,Y,Z], +Grasp): the same, where the hand may touch
+%       what it is about to grip (a grip point)
 %     - reachable_from(+Arm, +[BX,BY,BYaw], +[X,Y,Z], +Grasp)
 %     - base_pose_free(+X, +Y)
 %     - visible(+[X,Y,Z])
@@ -89,6 +91,8 @@ answer(Query, Answer) :-
 
 query_call(reachable(Arm, [X, Y, Z], Grasp), reachable,
            reachable(Arm, X, Y, Z, Grasp)).
+query_call(within_reach(Arm, [X, Y, Z], Grasp), within_reach,
+           within_reach(Arm, X, Y, Z, Grasp)).
 query_call(reachable_from(Arm, [BX, BY, BYaw], [X, Y, Z], Grasp), reachable_from,
            reachable_from(Arm, BX, BY, BYaw, X, Y, Z, Grasp)).
 query_call(base_pose_free(X, Y), base_pose_free,

@@ -38,6 +38,11 @@ recovery_rule(entity_picked_up, entity_lost, 2,
                          achieve(arms_idle),
                          achieve(entity_perceived(goal_arg(1)))]))).
 recovery_rule(entity_picked_up, navigation_blocked, 2, retry(seq([]))).
+% No trajectory reaches the entity where it is believed to be: look again, closer.
+recovery_rule(entity_picked_up, location_unreachable, 2,
+              retry(seq([tell(object_moved(goal_arg(1))),
+                         achieve(arms_idle),
+                         achieve(entity_perceived(goal_arg(1)))]))).
 recovery_rule(entity_put_down, location_occupied, 3, retry(seq([]))).
 recovery_rule(entity_unhanded, grip_failure, 2, retry(seq([]))).
 recovery_rule(entity_put_down, navigation_blocked, 2, retry(seq([]))).

@@ -256,10 +256,14 @@ checked(Props, Grasp, Arms, Checked) :-
     ;   Checked = true
     ).
 
+% The hand must reach the via and approach points without touching anything; at the
+% grip and lift points it touches what it grips.
 arm_answer(Props, Arm, Grasp, Points, Answer) :-
     append(Points.via, [Points.approach, Points.grip, Points.lift], Path),
-    (   member(P, Path),
+    (   member(P, [Points.approach|Points.via]),
         geometric_property(reachable(Arm, P, Grasp), Answer)
+    ;   member(P, [Points.grip, Points.lift]),
+        geometric_property(within_reach(Arm, P, Grasp), Answer)
     ;   memberchk(collision_free, Props),
         geometric_property(collision_free(Arm, Path), Answer)
     ).

@@ -66,18 +66,26 @@ class Executive:
         self.odometer = {"base": 0.0, "turn": 0.0, "left": 0.0, "right": 0.0}
         self._next_percept = 0.0
         self._last_state: dict[str, Any] = {}
+        self._sensing = 0.0
+        # Per control tick: the executive's own reasoning (beliefs, fluents, the task
+        # tree), without the simulated sensors it reads, when a run measures ticks.
         self.tick_seconds: list[float] = []
 
     def perceive_now(self) -> None:
         """Feed what the camera sees now to the beliefs."""
-        percepts = [p.as_dict() for p in self.sim.perceive()]
+        t0 = wallclock.perf_counter()
+        seen = self.sim.perceive()
+        self._sensing += wallclock.perf_counter() - t0
+        percepts = [p.as_dict() for p in seen]
         self.kb.once(Q_PERCEPTS, {"P": percepts, "T": round(self.sim.time, 6)})
         self.fluents.refresh_beliefs()
         self._next_percept = self.sim.time + self.percept_period
 
     def _update_robot_state(self) -> None:
         """Feed the robot's state to the fluents, and what changed of it to the beliefs."""
+        t0 = wallclock.perf_counter()
         state = self.sim.robot.state()
+        self._sensing += wallclock.perf_counter() - t0
         self.fluents.update_from_state(state)
         current = robot_state_dict(state)
         self._advance_odometer(current)
@@ -111,6 +119,7 @@ class Executive:
             self.perceive_now()
             while True:
                 t0 = wallclock.perf_counter() if measure_ticks else 0.0
+                sensing0 = self._sensing
                 ctx.time = self.sim.time
                 ctx.tick = ticks
                 self._update_robot_state()
@@ -118,7 +127,7 @@ class Executive:
                     self.perceive_now()
                 status = root.tick(ctx)
                 if measure_ticks:
-                    self.tick_seconds.append(wallclock.perf_counter() - t0)
+                    self.tick_seconds.append(wallclock.perf_counter() - t0 - (self._sensing - sensing0))
                 if status.ended:
                     break
                 if self.sim.time >= time_limit:

@@ -29,6 +29,17 @@ class GeometryOracle:
             q = robot.kinematics.solve(arm, [x, y, z], grasp_orientation(grasp, yaw), collision_free=True)
         return q is not None
 
+    def within_reach(self, arm: str, x: float, y: float, z: float, grasp: str = "top") -> bool:
+        """Whether the arm can put its grasp frame at (x, y, z) from the current base pose
+        if the hand may touch what is there (a grip point: the hand closes on it)."""
+        robot = self.sim.robot
+        if arm not in ("left", "right") or grasp not in ("top", "side"):
+            return False
+        yaw = robot.base_pose().yaw
+        with self.sim.saved_state():
+            q = robot.kinematics.solve(arm, [x, y, z], grasp_orientation(grasp, yaw), collision_free=False)
+        return q is not None
+
     def reachable_from(self, arm: str, base_x: float, base_y: float, base_yaw: float,
                        x: float, y: float, z: float, grasp: str = "top") -> bool:
         """Whether the target is reachable with the base at (base_x, base_y, base_yaw)."""

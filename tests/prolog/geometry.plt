@@ -9,7 +9,7 @@ percept(Type, Pose, Props, _{type: Type, pose: Pose, properties: Props, name: no
 connect_oracle :-
     py_call(builtins:eval("lambda arm, x, y, z, grasp: arm == 'right' and x < 3.0", py{}), R),
     py_call(builtins:eval("lambda x, y: y > 0.3", py{}), F),
-    py_call(types:'SimpleNamespace'(reachable=R, base_pose_free=F), O),
+    py_call(types:'SimpleNamespace'(reachable=R, within_reach=R, base_pose_free=F), O),
     geometry_connect(O).
 
 test(unknown_without_oracle, A == unknown) :-

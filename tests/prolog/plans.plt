@@ -17,7 +17,7 @@ test(picked_up_recovers_its_failures, [nondet, true(Kinds == [entity_lost, grip_
 test(lift_monitors_entity_lost, [nondet, true(Kind == entity_lost)]) :-
     plan_slot(entity_lifted, monitor, [Kind-_|_]).
 
-test(subgoals_of_pick_up, true(Subs == [enclosing_entity_opened, entity_closed, entity_gripped,
+test(subgoals_of_pick_up, true(Subs == [container_tidied, enclosing_entity_opened, entity_gripped,
                                         entity_lifted, entity_retracted, perceive,
                                         robot_at_pose_with_end_vel])) :-
     findall(S, subgoal_of(entity_picked_up, S), Subs).
