@@ -130,7 +130,8 @@ waypoint(Part, From, To, N, I, [X, Y, Z, Yaw]) :-
 %!  articulation_working_pose(+Part, +Target, -Pose) is det.
 %
 %   Where to stand to move Part to Target: outside the swing of a door, on the side of
-%   its handle, or in front of a drawer with room for it to slide out.
+%   its handle; in front of a drawer with room for it to slide out, or, to push it
+%   shut, in front of its middle.
 
 articulation_working_pose(Part, _Target, [X, Y, Yaw]) :-
     door_geometry(Part, Container, Sign, HU, HV, R), !,
@@ -138,6 +139,14 @@ articulation_working_pose(Part, _Target, [X, Y, Yaw]) :-
     U is HU + R + 0.19,
     V is HV - Sign*(R + 0.31),
     furniture_world(Container, U, V, X, Y),
+    Yaw is FYaw + pi.
+articulation_working_pose(Part, closed, [X, Y, Yaw]) :-
+    furniture(Part, drawer), !,
+    furniture_size(Part, [D|_]),
+    furniture_pose(Part, [_, _, FYaw]),
+    articulation_opening(Part, Opening),
+    U is D/2 + 0.023 + Opening + 0.407,
+    furniture_world(Part, U, 0.0, X, Y),
     Yaw is FYaw + pi.
 articulation_working_pose(Part, _Target, [X, Y, Yaw]) :-
     furniture(Part, drawer),

@@ -267,6 +267,14 @@ shoulder_shift(Hand, Yaw, DX, DY) :-
     DY is cos(Yaw)*L.
 
 %   furniture_at_point(+XY, -Furniture): the furniture whose footprint contains XY.
+%   A drawer counts first, where it is believed to be pulled out to.
+furniture_at_point([X, Y], Drawer) :-
+    furniture(Drawer, drawer),
+    local_point(Drawer, [X, Y], [U, V]),
+    furniture_size(Drawer, [D, W|_]),
+    articulation_opening(Drawer, Opening),
+    abs(U - Opening) =< D/2 + 0.02,
+    abs(V) =< W/2 + 0.02, !.
 furniture_at_point([X, Y], Furniture) :-
     furniture(Furniture, Type),
     \+ memberchk(Type, [sink, hot_plate]),
@@ -288,6 +296,14 @@ working_side(Furniture, [X, Y], Normal, Distance) :-
     keysort(Options, [Distance-Angle|_]),
     NA is Yaw + Angle,
     Normal = [NXv, NYv], NXv is cos(NA), NYv is sin(NA).
+working_side(Drawer, [X, Y], [NX, NY], Distance) :-
+    furniture(Drawer, drawer), !,
+    local_point(Drawer, [X, Y], [U, _]),
+    furniture_size(Drawer, [D|_]),
+    furniture_pose(Drawer, [_, _, Yaw]),
+    articulation_opening(Drawer, Opening),
+    Distance is max(0.0, D/2 + 0.023 + Opening - U),
+    NX is cos(Yaw), NY is sin(Yaw).
 working_side(Furniture, [X, Y], [NX, NY], Distance) :-
     local_point(Furniture, [X, Y], [U, _]),
     furniture_size(Furniture, [D|_]),
@@ -545,9 +561,13 @@ perception_deadline(Time) :-
     robot_parameter(percept_period, P),
     Time is Now + 1.2*P.
 
-%   closing_hand_free(+Part): the hand that moves Part is free.
+%   closing_hand_free(+Part): a hand that can close Part is free: the door's hand, or
+%   either hand for pushing a drawer shut.
 closing_hand_free(Part) :-
-    catch(articulation_hand(Part, _), plan_failure(hand_unavailable, _), fail).
+    (   drawer(Part)
+    ->  once(empty_hand(_))
+    ;   catch(articulation_hand(Part, _), plan_failure(hand_unavailable, _), fail)
+    ).
 
 %   closing_deferred(?Container): a container left open for a plan above to close.
 :- dynamic closing_deferred/1.
@@ -611,26 +631,29 @@ pulled(Drawer, [X, Y, Z], [PX, PY, Z]) :-
     PY is Y + NY*D.
 
 %   drawer_push(+Drawer, -Hand, -Pose, -Start, -End, -Grasp): push the drawer's front
-%   shut with the closed fingers of the left hand, beside its handle.
-drawer_push(Drawer, left, [BX, BY, Yaw], [SX, SY, Z], [EX, EY, Z], grasp(side, Yaw)) :-
+%   shut with the closed fingers of an empty hand, beside its handle, standing in front
+%   of its middle.
+drawer_push(Drawer, Hand, [BX, BY, Yaw], [SX, SY, Z], [EX, EY, Z], grasp(side, Yaw)) :-
+    (   empty_hand(left) -> Hand = left
+    ;   empty_hand(right) -> Hand = right
+    ;   throw_failure(hand_unavailable, _{part: Drawer})
+    ),
+    (   Hand == left -> Side = -0.22 ; Side = 0.22 ),
     furniture_size(Drawer, [D|_]),
     furniture_pose(Drawer, [_, _, FYaw]),
     articulation_opening(Drawer, Opening),
     drawer_front_height(Drawer, Z),
     Face is D/2 + 0.023,
-    BU is Face + 0.707,
-    furniture_world(Drawer, BU, 0.0, BX, BY),
+    articulation_working_pose(Drawer, closed, [BX, BY, _]),
     SU is Face + Opening + 0.085,
     EU is Face + 0.02,
-    furniture_world(Drawer, SU, -0.22, SX, SY),
-    furniture_world(Drawer, EU, -0.22, EX, EY),
+    furniture_world(Drawer, SU, Side, SX, SY),
+    furniture_world(Drawer, EU, Side, EX, EY),
     Yaw is FYaw + pi.
 
 drawer_front_height(Drawer, Z) :-
     handle_position(Drawer, 0.0, [_, _, Z]).
 
-door_working_pose(Part, Pose) :-
-    articulation_working_pose(Part, any, Pose).
 
 % ---------------------------------------------------------------------------------------
 % Searching

@@ -43,7 +43,7 @@ approach_far(0.20).
 approach_near(0.12).
 lift_height(0.10).
 top_grip_clearance(0.015).      % the grasp frame above the top of a thing gripped from above
-top_grip_reach(0.045).          % and above its bottom, so that the finger tips stop short
+top_grip_reach(0.035).          % and above its bottom, so that the finger tips stop short
                                 % of what it stands on
 
 %!  trajectory_solution(+Properties, -Trajectory) is nondet.

@@ -43,10 +43,10 @@ plans:plan(arms_idle,
           description: "The arms that hold nothing in their idle pose, safe for driving; an arm that holds something stays in its carry pose."
         }).
 
-plans:plan(robot_outside_door_range(Door),
+plans:plan(robot_outside_door_range(Door, Target),
     plan{ level: basic_manipulation,
-          inputs: [door-Door],
-          heuristics: [door_working_pose(Door, Pose)],
+          inputs: [door-Door, target-Target],
+          heuristics: [articulation_working_pose(Door, Target, Pose)],
           subgoals: achieve(robot_at_pose(Pose)),
           description: "Stand where the door can swing open without hitting the robot, with its handle in reach."
         }).
