@@ -11,6 +11,7 @@
 :- use_module(semantic_map).
 :- use_module(ontology).
 :- use_module(articulations).
+:- use_module(geometry, [geometric_property/2]).
 :- use_module(heuristics/cooking).
 
 /** <module> Heuristics: the parameters that plans abstract from
@@ -219,12 +220,25 @@ carry_hand(Entity, Location, Hand) :-
 hand_travel_cost(Entity, Location, Hand, Cost) :-
     catch(( grip_standing_pose(Entity, Hand, [X1, Y1, Yaw1]),
             clear_of_open_doors([X1, Y1, Yaw1]),
+            approach_reachable_from(Entity, Hand, [X1, Y1, Yaw1]),
             location_point(Location, Entity, Point),
             put_down_standing_pose(Point, Hand, [X2, Y2, _]) ), plan_failure(_, _), fail),
     hypot(X1 - X2, Y1 - Y2, Cost).
 
 % ---------------------------------------------------------------------------------------
 % Standing poses
+
+%   approach_reachable_from(+Entity, +Hand, +Pose): the geometry oracle does not say
+%   that the hand cannot reach the point in front of the entity from Pose (a side
+%   approach along the heading of Pose; unknown without an oracle).
+approach_reachable_from(Entity, Hand, [BX, BY, Yaw]) :-
+    entity_object(Entity, Object),
+    object_pose(Object, [X, Y, Z|_]),
+    robot_parameter(handle_approach, A),
+    AX is X - A*cos(Yaw),
+    AY is Y - A*sin(Yaw),
+    geometric_property(reachable_from(Hand, [BX, BY, Yaw], [AX, AY, Z], side), Answer),
+    Answer \== false.
 
 %!  grip_standing_pose(+Entity, +Hand, -Pose) is det.
 %
@@ -256,8 +270,22 @@ standing_pose_for_point([X, Y], Hand, [SX, SY, SYaw]) :-
     BY is Y + NY*D,
     SYaw is atan2(-NY, -NX),
     shoulder_shift(Hand, SYaw, DX, DY),
-    SX is BX - DX,
-    SY is BY - DY.
+    SX0 is BX - DX,
+    SY0 is BY - DY,
+    free_standing_pose([SX0, SY0, SYaw], [NX, NY], [SX, SY]).
+
+%   free_standing_pose(+Pose, +Normal, -XY): Pose, or the nearest of a few poses beside
+%   it along the face or a little further back, whose footprint the geometry oracle
+%   does not report blocked (by an obstacle in the way); Pose itself when all are.
+free_standing_pose([X, Y, _], [NX, NY], [FX, FY]) :-
+    (   member(Along-Back, [0.0-0.0, 0.15-0.0, -0.15-0.0, 0.0-0.1, 0.3-0.0, -0.3-0.0]),
+        FX is X - NY*Along + NX*Back,
+        FY is Y + NX*Along + NY*Back,
+        geometric_property(base_pose_free(FX, FY), Answer),
+        Answer \== false
+    ->  true
+    ;   FX = X, FY = Y
+    ).
 
 shoulder_shift(both, _, 0.0, 0.0) :- !.
 shoulder_shift(Hand, Yaw, DX, DY) :-

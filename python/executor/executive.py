@@ -162,8 +162,9 @@ def robot_state_dict(state: Any) -> dict[str, Any]:
 
 
 def failure_summary(trace: Trace) -> list[dict[str, Any]]:
-    """Each failure that reached a plan's recover slot, once, with whether it was
-    recovered (a handler on its way up retried or returned, and that plan succeeded)."""
+    """Each failure that reached a plan's recover slot or a choice of alternatives, once,
+    with whether it was recovered (a handler on its way up retried, returned or took the
+    next alternative, and that task succeeded)."""
     ends = {e.task: e.data.get("status") for e in trace.of_kind("end")}
     seen: dict[tuple[str, float, str], dict[str, Any]] = {}
     for event in trace.of_kind("recover"):
@@ -171,6 +172,6 @@ def failure_summary(trace: Trace) -> list[dict[str, Any]]:
         key = (event.data["failure"], origin.get("time", event.time), origin.get("goal", ""))
         entry = seen.setdefault(key, {"kind": key[0], "goal": key[2], "time": round(key[1], 3),
                                       "recovered": False})
-        if event.data["decision"] in ("retry", "return") and ends.get(event.task) == "succeeded":
+        if event.data["decision"] in ("retry", "return", "next") and ends.get(event.task) == "succeeded":
             entry["recovered"] = True
     return list(seen.values())

@@ -209,6 +209,10 @@ class TryInOrder(Seq):
                 last = self.current.failure
                 self.index += 1
                 self.current = None
+                if self.index < len(self.spec):
+                    ctx.trace.emit("recover", self.id, ctx.time, failure=last.kind,
+                                   origin={"goal": last.goal, "time": round(last.time, 6)},
+                                   decision="next", attempt=self.index, reason="the next alternative")
                 continue
             return
         if last is None:
