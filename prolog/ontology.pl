@@ -78,6 +78,9 @@ is_a(food, object).
 is_a(pasta, food).
 is_a(pasta_package, food).
 
+% Something in the way, such as a box left on the floor: seen, avoided, never handled.
+is_a(obstacle, object).
+
 is_a(table, furniture).
 is_a(worktop, furniture).
 is_a(cupboard, furniture).
@@ -154,6 +157,9 @@ has(pasta, needs_tool, wooden_spoon).
 has(pasta, hands, none).
 has(pasta_package, size, [0.06, 0.12, 0.20]).
 has(pasta_package, mass, 0.5).
+has(obstacle, size, [0.40, 0.40, 0.60]).
+has(obstacle, mass, 8.0).
+has(obstacle, hands, both).
 has(pasta_package, material, cardboard).
 has(pasta_package, grasp_approaches, [top, side]).
 

@@ -28,9 +28,17 @@ recovery_rule(arm_at_idle_pose, location_unreachable, 2, retry(seq([]))).
 recovery_rule(entity_gripped, grip_failure, 1,
               propagate(seq([tell(belief_released(goal_arg(2))),
                              achieve(arms_idle)]))).
-recovery_rule(entity_picked_up, grip_failure, 2,
+recovery_rule(entity_picked_up, grip_failure, 1,
               retry(seq([tell(object_moved(goal_arg(1))),
                          achieve(arms_idle),
+                         achieve(entity_perceived(goal_arg(1)))]))).
+% Gripping failed again where the entity was seen anew: a wet, slippery gripper is the
+% likely cause (the paper's example); dry the grippers and try again.
+recovery_rule(entity_picked_up, grip_failure, 3,
+              retry(seq([achieve(arms_idle),
+                         achieve(gripper_dried(left)),
+                         achieve(gripper_dried(right)),
+                         tell(object_moved(goal_arg(1))),
                          achieve(entity_perceived(goal_arg(1)))]))).
 recovery_rule(entity_picked_up, entity_lost, 2,
               retry(seq([tell(belief_released(goal_arg(2))),
@@ -62,6 +70,10 @@ recovery_rule(articulation_at_pos, grip_failure, 2,
               retry(seq([achieve(arm_at_idle_pose(right))]))).
 recovery_rule(entity_opened, container_stuck, 1, retry(seq([]))).
 recovery_rule(entity_closed, container_stuck, 1, retry(seq([]))).
+recovery_rule(entity_opened, grip_failure, 1,
+              retry(seq([achieve(gripper_dried(left)), achieve(gripper_dried(right))]))).
+recovery_rule(entity_closed, grip_failure, 1,
+              retry(seq([achieve(gripper_dried(left)), achieve(gripper_dried(right))]))).
 
 %!  recovery_decision(+Goal, +Failure:dict, +Attempt:integer, -Decision) is det.
 %

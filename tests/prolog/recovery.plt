@@ -12,9 +12,13 @@ test(grip_failure_in_pick_up_is_retried_after_perceiving_again,
     failure(grip_failure, F),
     recovery_decision(entity_picked_up(desig_1, right), F, 1, retry(seq(Steps))).
 
+test(second_grip_failure_dries_the_grippers, [true(memberchk(achieve(gripper_dried(right)), Steps))]) :-
+    failure(grip_failure, F),
+    recovery_decision(entity_picked_up(desig_1, right), F, 2, retry(seq(Steps))).
+
 test(budget_spent_propagates, [true(D == propagate(seq([])))]) :-
     failure(grip_failure, F),
-    recovery_decision(entity_picked_up(desig_1, right), F, 3, D).
+    recovery_decision(entity_picked_up(desig_1, right), F, 4, D).
 
 test(grip_plan_moves_the_arm_away_and_propagates, [true(Steps = [_, achieve(arms_idle)])]) :-
     failure(grip_failure, F),

@@ -1,0 +1,189 @@
+:- module(articulated_heuristics,
+          [ door/1,                     % ?Part
+            drawer/1,                   % ?Part
+            articulation_hand/2,        % +Part, -Hand
+            closing_hand_free/1,        % +Part
+            expected_opening/3,         % +Part, +Expected, -Opening
+            perception_deadline/1,      % -Time
+            handle_grip/5,              % +Part, +Hand, -Approach, -Handle, -Grasp
+            handle_pregrasp_opening/2,  % +Part, -Opening
+            handle_retreat/3,           % +Part, +Point, -Retreat
+            articulation_path/4,        % +Part, +Target, -Via, -End
+            drawer_pull_pose/3,         % +Drawer, +Hand, -Pose
+            pulled/3,                   % +Drawer, +Point, -Pulled
+            drawer_push/6               % +Drawer, -Hand, -Pose, -Start, -End, -Grasp
+          ]).
+:- use_module(library(lists), [append/3]).
+:- use_module('../articulations', [handle_position/3, handle_normal/3,
+                                   articulation_waypoints/3, articulation_working_pose/3,
+                                   articulation_target/3, articulation_opening/2]).
+:- use_module('../semantic_map', [furniture/2, furniture_pose/2, furniture_size/2,
+                                  hinge/2, articulation/3, furniture_world/5]).
+:- use_module('../beliefs', [belief_now/1, robot_base_pose/1]).
+
+/** <module> Heuristics of opening and closing doors and drawers
+
+Which hand opens or closes a part, where its handle is taken and let go, the path the
+hand follows and, for drawers, where the base steps back to while pulling and how the
+front is pushed shut. The geometry is in articulations.pl; the core helpers
+(empty_hand/1, robot_parameter/2, ...) are called in module heuristics, which imports
+this module. Containers left open for a plan above to close are in
+heuristics:closing_deferred/1.
+
+    ?- articulated_heuristics:handle_grip(cupboard_door, right, Approach, Handle, Grasp).
+*/
+
+%!  door(?Part) is nondet.
+%
+%   Part is a door: it turns about a hinge.
+
+door(Part) :-
+    articulation(Part, revolute, _).
+
+%!  drawer(?Part) is nondet.
+%
+%   Part is a drawer.
+
+drawer(Part) :-
+    furniture(Part, drawer).
+
+%!  articulation_hand(+Part, -Hand) is det.
+%
+%   The hand that opens or closes Part. The robot stands beyond the free edge of a
+%   door, so the handle lies towards the arm on the hinge's side; drawers are pulled
+%   with the right hand.
+%
+%   @throws plan_failure(hand_unavailable, Context) if that hand is not empty.
+
+articulation_hand(Part, Hand) :-
+    (   hinge(Part, left) -> Hand = left ; Hand = right ),
+    (   heuristics:empty_hand(Hand)
+    ->  true
+    ;   heuristics:throw_failure(hand_unavailable, _{part: Part, hand: Hand})
+    ).
+
+%!  closing_hand_free(+Part) is semidet.
+%
+%   A hand that can close Part is free: the door's hand, or either hand for pushing a
+%   drawer shut.
+
+closing_hand_free(Part) :-
+    (   drawer(Part)
+    ->  once(heuristics:empty_hand(_))
+    ;   catch(articulation_hand(Part, _), plan_failure(hand_unavailable, _), fail)
+    ).
+
+%!  expected_opening(+Part, +Expected, -Opening) is det.
+%
+%   The believed opening of Part when Expected is `believed`, else the opening of the
+%   target Expected (open or closed).
+
+expected_opening(Part, believed, Opening) :- !,
+    articulation_opening(Part, Opening).
+expected_opening(Part, Target, Opening) :-
+    articulation_target(Part, Target, Opening).
+
+%!  perception_deadline(-Time) is det.
+%
+%   A moment by which the camera has delivered fresh percepts.
+
+perception_deadline(Time) :-
+    belief_now(Now),
+    heuristics:robot_parameter(percept_period, P),
+    Time is Now + 1.2*P.
+
+%!  handle_grip(+Part, +Hand, -Approach, -Handle, -Grasp) is det.
+%
+%   The handle where the part is believed to be now, and a point 12 cm in front of it
+%   along the closed front's normal; the hand keeps the yaw of a grasp of the closed
+%   front.
+
+handle_grip(Part, _Hand, [AX, AY, HZ], [HX, HY, HZ], grasp(side, Yaw)) :-
+    articulation_opening(Part, Opening),
+    handle_position(Part, Opening, [HX, HY, HZ]),
+    handle_normal(Part, 0.0, [NX, NY]),
+    heuristics:robot_parameter(handle_approach, A),
+    AX is HX + NX*A,
+    AY is HY + NY*A,
+    Yaw is atan2(-NY, -NX).
+
+%!  handle_pregrasp_opening(+Part, -Opening) is det.
+%
+%   How wide the fingers open to take the handle: with a door open, the closing axis
+%   is nearly the door's normal, and a finger opened wide would sit in the door.
+
+handle_pregrasp_opening(Part, Opening) :-
+    articulation_opening(Part, Now),
+    (   door(Part), Now >= 0.3 -> Opening = 0.05 ; Opening = 0.1 ).
+
+%!  handle_retreat(+Part, +Point, -Retreat) is det.
+%
+%   Back from Point along the closed front's normal, to let go of a handle.
+
+handle_retreat(Part, [X, Y, Z|_], [RX, RY, Z]) :-
+    handle_normal(Part, 0.0, [NX, NY]),
+    heuristics:robot_parameter(handle_approach, A),
+    RX is X + NX*A,
+    RY is Y + NY*A.
+
+%!  articulation_path(+Part, +Target, -Via, -End) is semidet.
+%
+%   The handle's path to Target: End is the last waypoint's position; Via the
+%   waypoints before it.
+
+articulation_path(Part, Target, Via, [X, Y, Z]) :-
+    articulation_waypoints(Part, Target, Points),
+    append(Via, [[X, Y, Z, _]], Points), !.
+
+%!  drawer_pull_pose(+Drawer, +Hand, -Pose) is det.
+%
+%   The base stepped back by the rest of the drawer's travel, from where it stands.
+
+drawer_pull_pose(Drawer, _Hand, [X, Y, Yaw]) :-
+    robot_base_pose([BX, BY, Yaw]),
+    articulation_opening(Drawer, Opening),
+    articulation_target(Drawer, open, Open),
+    handle_normal(Drawer, 0.0, [NX, NY]),
+    D is Open - Opening,
+    X is BX + NX*D,
+    Y is BY + NY*D.
+
+%!  pulled(+Drawer, +Point, -Pulled) is det.
+%
+%   Point moved out by the rest of the drawer's travel.
+
+pulled(Drawer, [X, Y, Z], [PX, PY, Z]) :-
+    articulation_opening(Drawer, Opening),
+    articulation_target(Drawer, open, Open),
+    handle_normal(Drawer, 0.0, [NX, NY]),
+    D is Open - Opening,
+    PX is X + NX*D,
+    PY is Y + NY*D.
+
+%!  drawer_push(+Drawer, -Hand, -Pose, -Start, -End, -Grasp) is det.
+%
+%   Push the drawer's front shut with the closed fingers of an empty hand, beside its
+%   handle, standing in front of its middle.
+%
+%   @throws plan_failure(hand_unavailable, Context) if neither hand is empty.
+
+drawer_push(Drawer, Hand, [BX, BY, Yaw], [SX, SY, Z], [EX, EY, Z], grasp(side, Yaw)) :-
+    (   heuristics:empty_hand(left) -> Hand = left
+    ;   heuristics:empty_hand(right) -> Hand = right
+    ;   heuristics:throw_failure(hand_unavailable, _{part: Drawer})
+    ),
+    (   Hand == left -> Side = -0.22 ; Side = 0.22 ),
+    furniture_size(Drawer, [D|_]),
+    furniture_pose(Drawer, [_, _, FYaw]),
+    articulation_opening(Drawer, Opening),
+    drawer_front_height(Drawer, Z),
+    Face is D/2 + 0.023,
+    articulation_working_pose(Drawer, closed, [BX, BY, _]),
+    SU is Face + Opening + 0.085,
+    EU is Face + 0.02,
+    furniture_world(Drawer, SU, Side, SX, SY),
+    furniture_world(Drawer, EU, Side, EX, EY),
+    Yaw is FYaw + pi.
+
+drawer_front_height(Drawer, Z) :-
+    handle_position(Drawer, 0.0, [_, _, Z]).

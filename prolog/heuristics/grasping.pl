@@ -1,0 +1,252 @@
+:- module(grasping_heuristics,
+          [ grip_trajectory/5,          % +Entity, +Hand, -Approach, -Grip, -Grasp
+            two_hand_grip/6,            % +Entity, -LeftApproach, -RightApproach, -LeftGrip, -RightGrip, -Grasps
+            lift_position/4,            % +Entity, +Hand, -Position, -Grasp
+            two_hand_lift/4,            % +Entity, -Left, -Right, -Grasps
+            retract_points/5,           % +Entity, +Hand, -Out, -Carry, -Grasp
+            drop_trajectory/6,          % +Entity, +Hand, +Point, -Approach, -Put, -Grasp
+            two_hand_drop/7,            % +Entity, +Point, -LeftApproach, -RightApproach, -Left, -Right, -Grasps
+            retreat_position/4,         % +Hand, +Entity, -Position, -Grasp
+            release_opening/2           % +Entity, -Opening
+          ]).
+:- use_module('../designators', [designator_solution/2]).
+:- use_module('../beliefs', [object_pose/2, robot_base_pose/1]).
+:- use_module('../ontology', [object_property/3]).
+:- use_module('../semantic_map', [furniture/2, furniture_size/2]).
+
+/** <module> Heuristics of gripping, lifting, carrying and putting down
+
+The grip, lift, retract and drop points of the manipulation plans, for one hand or
+both. The grasp a hand holds an entity with is remembered in heuristics:grip_record/4
+(relative to the robot's heading, with the grip's height above the object's centre),
+so that the entity is put down at the height it was taken from and the hand withdraws
+along its approach. The core helpers (entity_object/2, hand_position/2,
+robot_parameter/2, ...) are called in module heuristics, which imports this module.
+
+    ?- grasping_heuristics:release_opening(some(entity, [type(cup)]), Opening).
+    Opening = 0.09.
+*/
+
+% ---------------------------------------------------------------------------------------
+% Gripping
+
+%!  grip_trajectory(+Entity, +Hand, -Approach, -Grip, -Grasp) is det.
+%
+%   The pre-grasp and grip points and the grasp (top or side) from the trajectory
+%   designator. The grip's height above the object's centre is remembered, so that the
+%   entity can be put down at the same height above a surface.
+%
+%   @throws plan_failure(location_unreachable, Context) if no trajectory reaches it.
+
+grip_trajectory(Entity, Hand, Approach, Grip, Grasp) :-
+    heuristics:entity_object(Entity, Object),
+    (   designator_solution(some(trajectory, [collision_free, gripable_at(Object), reachable_with(Hand)]), T)
+    ->  get_dict(approach, T, Approach),
+        get_dict(grip, T, Grip),
+        get_dict(grasp, T, Type),
+        get_dict(yaw, T, Yaw),
+        Grasp = grasp(Type, Yaw),
+        record_grip(Object, Hand, Grasp, Grip)
+    ;   heuristics:throw_failure(location_unreachable, _{entity: Object, hand: Hand})
+    ).
+
+%!  two_hand_grip(+Entity, -LeftApproach, -RightApproach, -LeftGrip, -RightGrip,
+%!                -Grasps) is det.
+%
+%   The pre-grasp and grip points of both hands for an entity that needs two, and their
+%   side grasps as Left-Right.
+%
+%   @throws plan_failure(location_unreachable, Context) if no trajectory reaches it.
+
+two_hand_grip(Entity, LeftApproach, RightApproach, LeftGrip, RightGrip, Grasps) :-
+    heuristics:entity_object(Entity, Object),
+    (   designator_solution(some(trajectory, [collision_free, gripable_at(Object), reachable_with(both)]), T)
+    ->  get_dict(left_approach, T, LeftApproach),
+        get_dict(right_approach, T, RightApproach),
+        get_dict(left_grip, T, LeftGrip),
+        get_dict(right_grip, T, RightGrip),
+        get_dict(left_yaw, T, LeftYaw),
+        get_dict(right_yaw, T, RightYaw),
+        Grasps = grasp(side, LeftYaw)-grasp(side, RightYaw),
+        record_grip(Object, both, Grasps, LeftGrip)
+    ;   heuristics:throw_failure(location_unreachable, _{entity: Object, hand: both})
+    ).
+
+%   The grasp is kept relative to the robot's heading, as the hand holds the entity
+%   in the robot's own frame while the base turns.
+record_grip(Object, Hand, Grasp, [_, _, GZ]) :-
+    object_pose(Object, [_, _, OZ|_]),
+    DZ is GZ - OZ,
+    relative_grasp(Grasp, Relative),
+    retractall(heuristics:grip_record(Object, _, _, _)),
+    assertz(heuristics:grip_record(Object, Hand, Relative, DZ)).
+
+relative_grasp(L-R, RL-RR) :- !,
+    relative_grasp(L, RL),
+    relative_grasp(R, RR).
+relative_grasp(grasp(Type, Yaw), grasp(Type, Relative)) :-
+    number(Yaw),
+    robot_base_pose([_, _, Heading]), !,
+    Relative is Yaw - Heading.
+relative_grasp(Grasp, Grasp).
+
+absolute_grasp(L-R, AL-AR) :- !,
+    absolute_grasp(L, AL),
+    absolute_grasp(R, AR).
+absolute_grasp(grasp(Type, Relative), grasp(Type, Yaw)) :-
+    number(Relative),
+    robot_base_pose([_, _, Heading]), !,
+    Yaw0 is Relative + Heading,
+    Yaw is atan2(sin(Yaw0), cos(Yaw0)).
+absolute_grasp(Grasp, Grasp).
+
+%   held_grasp(+Object, +Hand, -Grasp): the grasp the hand holds Object with, as a
+%   grasp term for the robot's heading now.
+held_grasp(Object, _Hand, Grasp) :-
+    (   heuristics:grip_record(Object, _, Relative, _)
+    ->  absolute_grasp(Relative, Grasp)
+    ;   Grasp = top
+    ).
+
+%   grip_height(+Object, +Grasp, -Height): the grip above the object's bottom.
+grip_height(Object, _Grasp, Height) :-
+    object_height(Object, H),
+    (   heuristics:grip_record(Object, _, _, DZ) -> true ; DZ = 0.0 ),
+    Height is H/2 + DZ.
+
+object_height(Object, H) :-
+    (   object_property(Object, size, [_, _, H0]) -> H = H0 ; H = 0.1 ).
+
+% ---------------------------------------------------------------------------------------
+% Lifting and carrying
+
+%!  lift_position(+Entity, +Hand, -Position, -Grasp) is det.
+%
+%   Straight up from where the hand holds the entity: a few centimetres inside a
+%   cupboard or drawer, where a board may be close above, more in the open.
+%
+%   @throws plan_failure(hand_unavailable, Context) if the hand's position is unknown.
+
+lift_position(Entity, Hand, [X, Y, Z], Grasp) :-
+    heuristics:entity_object(Entity, Object),
+    heuristics:hand_position(Hand, [X, Y, Z0]),
+    (   depth_inside_furniture([X, Y], Depth), Depth > 0.0
+    ->  heuristics:robot_parameter(lift_height_inside, H)
+    ;   heuristics:robot_parameter(lift_height, H)
+    ),
+    Z is Z0 + H,
+    held_grasp(Object, Hand, Grasp).
+
+%!  two_hand_lift(+Entity, -Left, -Right, -Grasps) is det.
+%
+%   Both hands straight up by the lift height, with the grasps they hold the entity with.
+%
+%   @throws plan_failure(hand_unavailable, Context) if a hand's position is unknown.
+
+two_hand_lift(Entity, [LX, LY, LZ], [RX, RY, RZ], Grasps) :-
+    heuristics:entity_object(Entity, Object),
+    held_grasp(Object, both, Grasps),
+    heuristics:hand_position(left, [LX, LY, LZ0]),
+    heuristics:hand_position(right, [RX, RY, RZ0]),
+    heuristics:robot_parameter(lift_height, H),
+    LZ is LZ0 + H, RZ is RZ0 + H.
+
+%!  retract_points(+Entity, +Hand, -Out, -Carry, -Grasp) is det.
+%
+%   Withdrawing a lifted entity: straight back along the approach until the hand is out
+%   of the furniture it reached into, then to the carry pose beside the robot (0.3 m in
+%   front of the base, 0.25 m to the arm's side, at 0.95 m), which keeps it upright
+%   while the base drives.
+%
+%   @throws plan_failure(hand_unavailable, Context) if the hand's position is unknown.
+
+retract_points(Entity, Hand, Out, [CX, CY, CZ], Grasp) :-
+    heuristics:entity_object(Entity, Object),
+    held_grasp(Object, Hand, Grasp),
+    heuristics:hand_position(Hand, [X, Y, Z]),
+    (   heuristics:grasp_parts(Grasp, _, Yaw), number(Yaw) -> true ; robot_base_pose([_, _, Yaw]) ),
+    depth_inside_furniture([X, Y], Depth),
+    Back is Depth + 0.13,
+    OX is X - Back*cos(Yaw),
+    OY is Y - Back*sin(Yaw),
+    Out = [OX, OY, Z],
+    robot_base_pose([BX, BY, BYaw]),
+    (   Hand == left -> Side = 0.25 ; Side = -0.25 ),
+    CX is BX + 0.3*cos(BYaw) - Side*sin(BYaw),
+    CY is BY + 0.3*sin(BYaw) + Side*cos(BYaw),
+    CZ = 0.95.
+
+depth_inside_furniture(XY, Depth) :-
+    (   heuristics:furniture_at_point(XY, Furniture),
+        \+ furniture(Furniture, table)
+    ->  heuristics:local_point(Furniture, XY, [U, _]),
+        furniture_size(Furniture, [D|_]),
+        Depth is max(0.0, D/2 - U)
+    ;   Depth = 0.0
+    ).
+
+% ---------------------------------------------------------------------------------------
+% Putting down and letting go
+
+%!  drop_trajectory(+Entity, +Hand, +Point, -Approach, -Put, -Grasp) is det.
+%
+%   Putting the entity down at Point (its bottom): the hand at the grip height above
+%   Point, approached from the drop approach height above that, with the held grasp.
+
+drop_trajectory(Entity, Hand, [X, Y, Z], [X, Y, ZA], [X, Y, ZP], Grasp) :-
+    heuristics:entity_object(Entity, Object),
+    held_grasp(Object, Hand, Grasp),
+    grip_height(Object, Grasp, GH),
+    heuristics:robot_parameter(drop_approach, AH),
+    ZP is Z + GH + 0.005,
+    ZA is ZP + AH.
+
+%!  two_hand_drop(+Entity, +Point, -LeftApproach, -RightApproach, -Left, -Right,
+%!                -Grasps) is det.
+%
+%   Putting a two-handed entity down at Point: both hands moved by the offset from the
+%   entity's pose to Point, approached from above.
+%
+%   @throws plan_failure(hand_unavailable, Context) if a hand's position is unknown.
+
+two_hand_drop(Entity, [X, Y, Z], LA, RA, L, R, Grasps) :-
+    heuristics:entity_object(Entity, Object),
+    held_grasp(Object, both, Grasps),
+    heuristics:hand_position(left, [LX0, LY0, LZ0]),
+    heuristics:hand_position(right, [RX0, RY0, RZ0]),
+    object_pose(Object, [OX, OY, OZ|_]),
+    grip_height(Object, side, GH),
+    heuristics:robot_parameter(approach_height, AH),
+    DZ is Z + GH - (OZ + GH),
+    LX is LX0 - OX + X, LY is LY0 - OY + Y, LZ is LZ0 + DZ,
+    RX is RX0 - OX + X, RY is RY0 - OY + Y, RZ is RZ0 + DZ,
+    LZA is LZ + AH, RZA is RZ + AH,
+    L = [LX, LY, LZ], R = [RX, RY, RZ], LA = [LX, LY, LZA], RA = [RX, RY, RZA].
+
+%!  retreat_position(+Hand, +Entity, -Position, -Grasp) is det.
+%
+%   Where the open hand withdraws to after letting go: back along the approach for a
+%   side grasp, up for a top grasp.
+%
+%   @throws plan_failure(hand_unavailable, Context) if the hand's position is unknown.
+
+retreat_position(Hand, Entity, Position, Grasp) :-
+    heuristics:entity_object(Entity, Object),
+    heuristics:hand_position(Hand, [X, Y, Z]),
+    held_grasp(Object, Hand, Grasp),
+    heuristics:robot_parameter(handle_approach, A),
+    (   heuristics:grasp_parts(Grasp, side, Yaw), number(Yaw)
+    ->  RX is X - A*cos(Yaw), RY is Y - A*sin(Yaw),
+        Position = [RX, RY, Z]
+    ;   RZ is Z + A,
+        Position = [X, Y, RZ]
+    ).
+
+%!  release_opening(+Entity, -Opening) is det.
+%
+%   How wide to open the fingers to let go: 2 cm wider than the entity, at most 12 cm.
+
+release_opening(Entity, Opening) :-
+    heuristics:entity_object(Entity, Object),
+    (   object_property(Object, size, [SX, SY|_]) -> W is min(SX, SY) ; W = 0.07 ),
+    Opening is min(0.12, W + 0.02).

@@ -1,0 +1,101 @@
+:- module(searching_heuristics,
+          [ search_place/2,             % +Entity, -Place
+            view_pose/3,                % +Place, -Pose, -Tilt
+            camera_angles_towards/3     % +Point, -Pan, -Tilt
+          ]).
+:- use_module(library(lists), [member/2, append/3, sum_list/2]).
+:- use_module(library(aggregate), [aggregate_all/3]).
+:- use_module('../designators', [designator_description/2]).
+:- use_module('../semantic_map', [furniture/2, furniture_pose/2, furniture_size/2,
+                                  storage_place/2, container_region/4]).
+:- use_module('../articulations', [articulation_target/3]).
+:- use_module('../beliefs', [robot_base_pose/1]).
+
+/** <module> Heuristics of searching: where to look, from where, and how to aim the camera
+
+The core helpers (robot_parameter/2, world_point/3, working_side/4, ...) are called
+in module heuristics, which imports this module.
+
+    ?- searching_heuristics:view_pose(cupboard, Pose, Tilt).
+*/
+
+%!  search_place(+Entity, -Place) is nondet.
+%
+%   The perceive strategy of the paper, after looking from where the robot is: the
+%   places where things of the designator's type are usually kept, then the others.
+
+search_place(Entity, Place) :-
+    designator_description(Entity, some(entity, Props)),
+    (   memberchk(type(Type), Props) -> true ; Type = thing ),
+    findall(P, storage_place(Type, P), Kept),
+    findall(P, ( member(P, [table, worktop, cupboard, drawer, dishwasher]),
+                 furniture(P, _),
+                 \+ memberchk(P, Kept) ), Others),
+    append(Kept, Others, Places),
+    member(Place, Places).
+
+%!  camera_angles_towards(+Point, -Pan, -Tilt) is det.
+%
+%   Pan and tilt (positive looks down) that point the camera at Point from the robot's
+%   believed base pose.
+
+camera_angles_towards([X, Y, Z], Pan, Tilt) :-
+    robot_base_pose([RX, RY, RYaw]),
+    heuristics:robot_parameter(camera_height, CH),
+    heuristics:robot_parameter(camera_behind_centre, CB),
+    CX is RX - CB*cos(RYaw),
+    CY is RY - CB*sin(RYaw),
+    Bearing is atan2(Y - CY, X - CX),
+    Pan is atan2(sin(Bearing - RYaw), cos(Bearing - RYaw)),
+    heuristics:hypot(X - CX, Y - CY, D),
+    Tilt is atan2(CH - Z, D).
+
+%!  view_pose(+Place, -Pose, -Tilt) is det.
+%
+%   Where to stand to look at a place, and the camera tilt (positive looks down):
+%   in front of furniture, or at the side of the table nearest the robot.
+
+view_pose(Place, [X, Y, Yaw], Tilt) :-
+    view_target(Place, [TX, TY, TZ]),
+    view_direction(Place, [TX, TY], A),
+    view_distance(Place, Dist),
+    X is TX + cos(A)*Dist,
+    Y is TY + sin(A)*Dist,
+    Yaw is A + pi,
+    heuristics:robot_parameter(camera_height, CH),
+    heuristics:robot_parameter(camera_behind_centre, CB),
+    Tilt is atan2(CH - TZ, Dist + CB).
+
+%   The base stands view_distance from the face it looks at.
+view_distance(Place, Dist) :-
+    heuristics:robot_parameter(view_distance, D0),
+    (   furniture(Place, table)
+    ->  heuristics:robot_parameter(table_view_distance, DT),
+        furniture_size(Place, [_, W|_]), Dist is DT + W/2
+    ;   furniture_size(Place, [D|_]), Dist is D0 + D/2
+    ).
+
+%   What to look at: the middle of the levels of a container (the drawer pulled out),
+%   else the top of the furniture.
+view_target(Place, [X, Y, Z]) :-
+    furniture(Place, drawer), !,
+    articulation_target(Place, open, Open),
+    heuristics:world_point(Place, [Open, 0.0], [X, Y]),
+    (   container_region(Place, _, Z, _) -> true ; Z = 0.7 ).
+view_target(Place, [X, Y, Z]) :-
+    heuristics:world_point(Place, [0.0, 0.0], [X, Y]),
+    furniture_size(Place, [_, _, H|_]),
+    (   aggregate_all(bag(B), container_region(Place, _, B, _), Bottoms),
+        Bottoms = [_|_]
+    ->  sum_list(Bottoms, Sum), length(Bottoms, N),
+        Z is Sum/N
+    ;   Z = H
+    ).
+
+view_direction(Place, [TX, TY], A) :-
+    furniture(Place, table), !,
+    (   robot_base_pose([RX, RY, _]) -> true ; RX = TX, RY is TY - 1.0 ),
+    heuristics:working_side(Place, [RX, RY], [NX, NY], _),
+    A is atan2(NY, NX).
+view_direction(Place, _, Yaw) :-
+    furniture_pose(Place, [_, _, Yaw]).
