@@ -1,10 +1,7 @@
 :- module(heuristics,
           [ robot_parameter/2           % ?Name, ?Value
           ]).
-:- use_module(library(lists), [member/2, append/3, sum_list/2]).
-:- use_module(library(aggregate), [aggregate_all/3]).
-:- use_module(library(apply), [maplist/3, foldl/4, include/3]).
-:- use_module(library(pairs), [pairs_values/2]).
+:- use_module(library(lists), [member/2]).
 :- use_module(designators).
 :- use_module(designators/entities, [entity_radius/2]).
 :- use_module(beliefs).
@@ -12,6 +9,10 @@
 :- use_module(ontology).
 :- use_module(articulations).
 :- use_module(geometry, [geometric_property/2]).
+:- use_module(heuristics/grasping).
+:- use_module(heuristics/articulated).
+:- use_module(heuristics/searching).
+:- use_module(heuristics/table_setting).
 :- use_module(heuristics/cooking).
 
 /** <module> Heuristics: the parameters that plans abstract from
@@ -21,6 +22,21 @@ parameters (hand, standing pose, grip pose, trajectory, closing velocity, ...) f
 the robot's beliefs, the semantic map and the designators, when the plan is expanded.
 A heuristic that cannot supply a value throws the plan failure that says why, for
 instance plan_failure(hand_unavailable, Context).
+
+This file holds the core that the others build on: the robot's parameters and state,
+designator ids, entities and containers, the choice of hand, standing poses, furniture
+geometry and locations. The heuristics of one kind of plan are in a module of their
+own under heuristics/, imported here so that plans call them all as heuristics:Goal:
+
+    * heuristics/grasping.pl: gripping, lifting, retracting, putting down, letting go
+    * heuristics/articulated.pl: opening and closing doors and drawers
+    * heuristics/searching.pl: where to look and from where
+    * heuristics/table_setting.pl: the items of a cover
+    * heuristics/cooking.pl: switches, water, stirring, pouring
+
+Those modules call the core helpers here module-qualified (heuristics:entity_object/2).
+The run's memory is kept here as dynamic predicates, which executive.pl resets:
+designator_memo/2, grip_record/4 and closing_deferred/1.
 
     ?- heuristics:view_pose(cupboard, Pose, Tilt).
 */
@@ -169,6 +185,14 @@ container_part(Drawer, Drawer) :-
 articulation_believed_at(Part, Position) :-
     part_state(Part, state, State),
     State == Position.
+
+%   grip_record(?Object, ?Hand, ?Grasp, ?HeightAboveCentre): how a hand holds Object,
+%   the grasp relative to the robot's heading (heuristics/grasping.pl).
+:- dynamic grip_record/4.
+
+%   closing_deferred(?Container): a container left open for a plan above to close
+%   (told by the executive, read by the plans through heuristics/articulated.pl).
+:- dynamic closing_deferred/1.
 
 % ---------------------------------------------------------------------------------------
 % Hands
@@ -351,189 +375,6 @@ world_point(Furniture, [U, V], [X, Y]) :-
     Y is FY + sin(Yaw)*U + cos(Yaw)*V.
 
 % ---------------------------------------------------------------------------------------
-% Grip, lift, drop
-
-%!  grip_trajectory(+Entity, +Hand, -Approach, -Grip, -Grasp) is det.
-%
-%   The pre-grasp and grip points and the grasp (top or side) from the trajectory
-%   designator. The grip's height above the object's centre is remembered, so that the
-%   entity can be put down at the same height above a surface.
-
-:- dynamic grip_record/4.            % Object, Hand, Grasp, HeightAboveCentre
-
-grip_trajectory(Entity, Hand, Approach, Grip, Grasp) :-
-    entity_object(Entity, Object),
-    (   designator_solution(some(trajectory, [collision_free, gripable_at(Object), reachable_with(Hand)]), T)
-    ->  get_dict(approach, T, Approach),
-        get_dict(grip, T, Grip),
-        get_dict(grasp, T, Type),
-        get_dict(yaw, T, Yaw),
-        Grasp = grasp(Type, Yaw),
-        record_grip(Object, Hand, Grasp, Grip)
-    ;   throw_failure(location_unreachable, _{entity: Object, hand: Hand})
-    ).
-
-%   The grasp is kept relative to the robot's heading, as the hand holds the entity
-%   in the robot's own frame while the base turns.
-record_grip(Object, Hand, Grasp, [_, _, GZ]) :-
-    object_pose(Object, [_, _, OZ|_]),
-    DZ is GZ - OZ,
-    relative_grasp(Grasp, Relative),
-    retractall(grip_record(Object, _, _, _)),
-    assertz(grip_record(Object, Hand, Relative, DZ)).
-
-relative_grasp(L-R, RL-RR) :- !,
-    relative_grasp(L, RL),
-    relative_grasp(R, RR).
-relative_grasp(grasp(Type, Yaw), grasp(Type, Relative)) :-
-    number(Yaw),
-    robot_base_pose([_, _, Heading]), !,
-    Relative is Yaw - Heading.
-relative_grasp(Grasp, Grasp).
-
-absolute_grasp(L-R, AL-AR) :- !,
-    absolute_grasp(L, AL),
-    absolute_grasp(R, AR).
-absolute_grasp(grasp(Type, Relative), grasp(Type, Yaw)) :-
-    number(Relative),
-    robot_base_pose([_, _, Heading]), !,
-    Yaw0 is Relative + Heading,
-    Yaw is atan2(sin(Yaw0), cos(Yaw0)).
-absolute_grasp(Grasp, Grasp).
-
-%   grip_height(+Object, +Grasp, -Height): the grip above the object's bottom.
-grip_height(Object, _Grasp, Height) :-
-    object_height(Object, H),
-    (   grip_record(Object, _, _, DZ) -> true ; DZ = 0.0 ),
-    Height is H/2 + DZ.
-
-object_height(Object, H) :-
-    (   object_property(Object, size, [_, _, H0]) -> H = H0 ; H = 0.1 ).
-
-two_hand_grip(Entity, LeftApproach, RightApproach, LeftGrip, RightGrip, Grasps) :-
-    entity_object(Entity, Object),
-    (   designator_solution(some(trajectory, [collision_free, gripable_at(Object), reachable_with(both)]), T)
-    ->  get_dict(left_approach, T, LeftApproach),
-        get_dict(right_approach, T, RightApproach),
-        get_dict(left_grip, T, LeftGrip),
-        get_dict(right_grip, T, RightGrip),
-        get_dict(left_yaw, T, LeftYaw),
-        get_dict(right_yaw, T, RightYaw),
-        Grasps = grasp(side, LeftYaw)-grasp(side, RightYaw),
-        record_grip(Object, both, Grasps, LeftGrip)
-    ;   throw_failure(location_unreachable, _{entity: Object, hand: both})
-    ).
-
-%   lift_position(+Entity, +Hand, -Position, -Grasp): straight up from where the hand
-%   holds the entity: a few centimetres inside a cupboard or drawer, where a board may
-%   be close above, more in the open.
-lift_position(Entity, Hand, [X, Y, Z], Grasp) :-
-    entity_object(Entity, Object),
-    hand_position(Hand, [X, Y, Z0]),
-    (   depth_inside_furniture([X, Y], Depth), Depth > 0.0
-    ->  robot_parameter(lift_height_inside, H)
-    ;   robot_parameter(lift_height, H)
-    ),
-    Z is Z0 + H,
-    held_grasp(Object, Hand, Grasp).
-
-two_hand_lift(Entity, [LX, LY, LZ], [RX, RY, RZ], Grasps) :-
-    entity_object(Entity, Object),
-    held_grasp(Object, both, Grasps),
-    hand_position(left, [LX, LY, LZ0]),
-    hand_position(right, [RX, RY, RZ0]),
-    robot_parameter(lift_height, H),
-    LZ is LZ0 + H, RZ is RZ0 + H.
-
-%   held_grasp(+Object, +Hand, -Grasp): the grasp the hand holds Object with, as a
-%   grasp term for the robot's heading now.
-held_grasp(Object, _Hand, Grasp) :-
-    (   grip_record(Object, _, Relative, _)
-    ->  absolute_grasp(Relative, Grasp)
-    ;   Grasp = top
-    ).
-
-drop_trajectory(Entity, Hand, [X, Y, Z], [X, Y, ZA], [X, Y, ZP], Grasp) :-
-    entity_object(Entity, Object),
-    held_grasp(Object, Hand, Grasp),
-    grip_height(Object, Grasp, GH),
-    robot_parameter(drop_approach, AH),
-    ZP is Z + GH + 0.005,
-    ZA is ZP + AH.
-
-two_hand_drop(Entity, [X, Y, Z], LA, RA, L, R, Grasps) :-
-    entity_object(Entity, Object),
-    held_grasp(Object, both, Grasps),
-    hand_position(left, [LX0, LY0, LZ0]),
-    hand_position(right, [RX0, RY0, RZ0]),
-    object_pose(Object, [OX, OY, OZ|_]),
-    grip_height(Object, side, GH),
-    robot_parameter(approach_height, AH),
-    DZ is Z + GH - (OZ + GH),
-    LX is LX0 - OX + X, LY is LY0 - OY + Y, LZ is LZ0 + DZ,
-    RX is RX0 - OX + X, RY is RY0 - OY + Y, RZ is RZ0 + DZ,
-    LZA is LZ + AH, RZA is RZ + AH,
-    L = [LX, LY, LZ], R = [RX, RY, RZ], LA = [LX, LY, LZA], RA = [RX, RY, RZA].
-
-%!  retreat_position(+Hand, +Entity, -Position, -Grasp) is det.
-%
-%   Where the open hand withdraws to after letting go: back along the approach for a
-%   side grasp, up for a top grasp.
-
-retreat_position(Hand, Entity, Position, Grasp) :-
-    entity_object(Entity, Object),
-    hand_position(Hand, [X, Y, Z]),
-    held_grasp(Object, Hand, Grasp),
-    robot_parameter(handle_approach, A),
-    (   grasp_parts(Grasp, side, Yaw), number(Yaw)
-    ->  RX is X - A*cos(Yaw), RY is Y - A*sin(Yaw),
-        Position = [RX, RY, Z]
-    ;   RZ is Z + A,
-        Position = [X, Y, RZ]
-    ).
-
-%!  release_opening(+Entity, -Opening) is det.
-%
-%   How wide to open the fingers to let go: 2 cm wider than the entity.
-
-release_opening(Entity, Opening) :-
-    entity_object(Entity, Object),
-    (   object_property(Object, size, [SX, SY|_]) -> W is min(SX, SY) ; W = 0.07 ),
-    Opening is min(0.12, W + 0.02).
-
-%!  retract_points(+Entity, +Hand, -Out, -Carry, -Grasp) is det.
-%
-%   Withdrawing a lifted entity: straight back along the approach until the hand is out
-%   of the furniture it reached into, then to the carry pose beside the robot (0.3 m in
-%   front of the base, 0.25 m to the arm's side, at 0.95 m), which keeps it upright
-%   while the base drives.
-
-retract_points(Entity, Hand, Out, [CX, CY, CZ], Grasp) :-
-    entity_object(Entity, Object),
-    held_grasp(Object, Hand, Grasp),
-    hand_position(Hand, [X, Y, Z]),
-    (   grasp_parts(Grasp, _, Yaw), number(Yaw) -> true ; robot_base_pose([_, _, Yaw]) ),
-    depth_inside_furniture([X, Y], Depth),
-    Back is Depth + 0.13,
-    OX is X - Back*cos(Yaw),
-    OY is Y - Back*sin(Yaw),
-    Out = [OX, OY, Z],
-    robot_base_pose([BX, BY, BYaw]),
-    (   Hand == left -> Side = 0.25 ; Side = -0.25 ),
-    CX is BX + 0.3*cos(BYaw) - Side*sin(BYaw),
-    CY is BY + 0.3*sin(BYaw) + Side*cos(BYaw),
-    CZ = 0.95.
-
-depth_inside_furniture(XY, Depth) :-
-    (   furniture_at_point(XY, Furniture),
-        \+ furniture(Furniture, table)
-    ->  local_point(Furniture, XY, [U, _]),
-        furniture_size(Furniture, [D|_]),
-        Depth is max(0.0, D/2 - U)
-    ;   Depth = 0.0
-    ).
-
-% ---------------------------------------------------------------------------------------
 % Locations
 
 location_point(Location, Entity, Point) :-
@@ -563,221 +404,3 @@ location_free([X, Y, Z], Entity) :-
          hypot(OX - X, OY - Y, D),
          D < R + RO
        ).
-
-% ---------------------------------------------------------------------------------------
-% Doors and drawers (geometry in articulations.pl)
-
-%   The robot stands beyond the free edge of a door, so the handle lies towards the
-%   arm on the hinge's side; drawers are pulled with the right hand. The hand must be
-%   empty.
-articulation_hand(Part, Hand) :-
-    (   hinge(Part, left) -> Hand = left ; Hand = right ),
-    (   empty_hand(Hand)
-    ->  true
-    ;   throw_failure(hand_unavailable, _{part: Part, hand: Hand})
-    ).
-
-%   expected_opening(+Part, +Expected, -Opening): believed, or the opening of a target.
-expected_opening(Part, believed, Opening) :- !,
-    articulation_opening(Part, Opening).
-expected_opening(Part, Target, Opening) :-
-    articulation_target(Part, Target, Opening).
-
-%   perception_deadline(-Time): a moment by which the camera has delivered fresh percepts.
-perception_deadline(Time) :-
-    belief_now(Now),
-    robot_parameter(percept_period, P),
-    Time is Now + 1.2*P.
-
-%   closing_hand_free(+Part): a hand that can close Part is free: the door's hand, or
-%   either hand for pushing a drawer shut.
-closing_hand_free(Part) :-
-    (   drawer(Part)
-    ->  once(empty_hand(_))
-    ;   catch(articulation_hand(Part, _), plan_failure(hand_unavailable, _), fail)
-    ).
-
-%   closing_deferred(?Container): a container left open for a plan above to close.
-:- dynamic closing_deferred/1.
-
-door(Part) :-
-    articulation(Part, revolute, _).
-
-drawer(Part) :-
-    furniture(Part, drawer).
-
-%   handle_grip(+Part, +Hand, -Approach, -Handle, -Grasp): the handle where the part is
-%   believed to be now, and a point 12 cm in front of it along the closed front's
-%   normal; the hand keeps the yaw of a grasp of the closed front.
-handle_grip(Part, _Hand, [AX, AY, HZ], [HX, HY, HZ], grasp(side, Yaw)) :-
-    articulation_opening(Part, Opening),
-    handle_position(Part, Opening, [HX, HY, HZ]),
-    handle_normal(Part, 0.0, [NX, NY]),
-    robot_parameter(handle_approach, A),
-    AX is HX + NX*A,
-    AY is HY + NY*A,
-    Yaw is atan2(-NY, -NX).
-
-%   handle_pregrasp_opening(+Part, -Opening): how wide the fingers open to take the
-%   handle: with a door open, the closing axis is nearly the door's normal, and a finger
-%   opened wide would sit in the door.
-handle_pregrasp_opening(Part, Opening) :-
-    articulation_opening(Part, Now),
-    (   door(Part), Now >= 0.3 -> Opening = 0.05 ; Opening = 0.1 ).
-
-%   handle_retreat(+Part, +Point, -Retreat): back from Point along the closed front's
-%   normal, to let go of a handle.
-handle_retreat(Part, [X, Y, Z|_], [RX, RY, Z]) :-
-    handle_normal(Part, 0.0, [NX, NY]),
-    robot_parameter(handle_approach, A),
-    RX is X + NX*A,
-    RY is Y + NY*A.
-
-%   articulation_path(+Part, +Target, -Via, -End): End is the last waypoint's position;
-%   Via the waypoints before it.
-articulation_path(Part, Target, Via, [X, Y, Z]) :-
-    articulation_waypoints(Part, Target, Points),
-    append(Via, [[X, Y, Z, _]], Points), !.
-
-%   drawer_pull_pose(+Drawer, +Hand, -Pose): the base stepped back by the rest of the
-%   drawer's travel, from where it stands.
-drawer_pull_pose(Drawer, _Hand, [X, Y, Yaw]) :-
-    robot_base_pose([BX, BY, Yaw]),
-    articulation_opening(Drawer, Opening),
-    articulation_target(Drawer, open, Open),
-    handle_normal(Drawer, 0.0, [NX, NY]),
-    D is Open - Opening,
-    X is BX + NX*D,
-    Y is BY + NY*D.
-
-pulled(Drawer, [X, Y, Z], [PX, PY, Z]) :-
-    articulation_opening(Drawer, Opening),
-    articulation_target(Drawer, open, Open),
-    handle_normal(Drawer, 0.0, [NX, NY]),
-    D is Open - Opening,
-    PX is X + NX*D,
-    PY is Y + NY*D.
-
-%   drawer_push(+Drawer, -Hand, -Pose, -Start, -End, -Grasp): push the drawer's front
-%   shut with the closed fingers of an empty hand, beside its handle, standing in front
-%   of its middle.
-drawer_push(Drawer, Hand, [BX, BY, Yaw], [SX, SY, Z], [EX, EY, Z], grasp(side, Yaw)) :-
-    (   empty_hand(left) -> Hand = left
-    ;   empty_hand(right) -> Hand = right
-    ;   throw_failure(hand_unavailable, _{part: Drawer})
-    ),
-    (   Hand == left -> Side = -0.22 ; Side = 0.22 ),
-    furniture_size(Drawer, [D|_]),
-    furniture_pose(Drawer, [_, _, FYaw]),
-    articulation_opening(Drawer, Opening),
-    drawer_front_height(Drawer, Z),
-    Face is D/2 + 0.023,
-    articulation_working_pose(Drawer, closed, [BX, BY, _]),
-    SU is Face + Opening + 0.085,
-    EU is Face + 0.02,
-    furniture_world(Drawer, SU, Side, SX, SY),
-    furniture_world(Drawer, EU, Side, EX, EY),
-    Yaw is FYaw + pi.
-
-drawer_front_height(Drawer, Z) :-
-    handle_position(Drawer, 0.0, [_, _, Z]).
-
-
-% ---------------------------------------------------------------------------------------
-% Searching
-
-%!  search_place(+Entity, -Place) is nondet.
-%
-%   The perceive strategy of the paper, after looking from where the robot is: the
-%   places where things of the designator's type are usually kept, then the others.
-
-search_place(Entity, Place) :-
-    designator_description(Entity, some(entity, Props)),
-    (   memberchk(type(Type), Props) -> true ; Type = thing ),
-    findall(P, storage_place(Type, P), Kept),
-    findall(P, ( member(P, [table, worktop, cupboard, drawer, dishwasher]),
-                 furniture(P, _),
-                 \+ memberchk(P, Kept) ), Others),
-    append(Kept, Others, Places),
-    member(Place, Places).
-
-%!  camera_angles_towards(+Point, -Pan, -Tilt) is det.
-%
-%   Pan and tilt (positive looks down) that point the camera at Point from the robot's
-%   believed base pose.
-
-camera_angles_towards([X, Y, Z], Pan, Tilt) :-
-    robot_base_pose([RX, RY, RYaw]),
-    robot_parameter(camera_height, CH),
-    robot_parameter(camera_behind_centre, CB),
-    CX is RX - CB*cos(RYaw),
-    CY is RY - CB*sin(RYaw),
-    Bearing is atan2(Y - CY, X - CX),
-    Pan is atan2(sin(Bearing - RYaw), cos(Bearing - RYaw)),
-    hypot(X - CX, Y - CY, D),
-    Tilt is atan2(CH - Z, D).
-
-%!  view_pose(+Place, -Pose, -Tilt) is det.
-%
-%   Where to stand to look at a place, and the camera tilt (positive looks down):
-%   in front of furniture, or at the side of the table nearest the robot.
-
-view_pose(Place, [X, Y, Yaw], Tilt) :-
-    view_target(Place, [TX, TY, TZ]),
-    view_direction(Place, [TX, TY], A),
-    view_distance(Place, Dist),
-    X is TX + cos(A)*Dist,
-    Y is TY + sin(A)*Dist,
-    Yaw is A + pi,
-    robot_parameter(camera_height, CH),
-    robot_parameter(camera_behind_centre, CB),
-    Tilt is atan2(CH - TZ, Dist + CB).
-
-%   The base stands view_distance from the face it looks at.
-view_distance(Place, Dist) :-
-    robot_parameter(view_distance, D0),
-    (   furniture(Place, table)
-    ->  robot_parameter(table_view_distance, DT),
-        furniture_size(Place, [_, W|_]), Dist is DT + W/2
-    ;   furniture_size(Place, [D|_]), Dist is D0 + D/2
-    ).
-
-%   What to look at: the middle of the levels of a container (the drawer pulled out),
-%   else the top of the furniture.
-view_target(Place, [X, Y, Z]) :-
-    furniture(Place, drawer), !,
-    articulation_target(Place, open, Open),
-    world_point(Place, [Open, 0.0], [X, Y]),
-    (   container_region(Place, _, Z, _) -> true ; Z = 0.7 ).
-view_target(Place, [X, Y, Z]) :-
-    world_point(Place, [0.0, 0.0], [X, Y]),
-    furniture_size(Place, [_, _, H|_]),
-    (   aggregate_all(bag(B), container_region(Place, _, B, _), Bottoms),
-        Bottoms = [_|_]
-    ->  sum_list(Bottoms, Sum), length(Bottoms, N),
-        Z is Sum/N
-    ;   Z = H
-    ).
-
-view_direction(Place, [TX, TY], A) :-
-    furniture(Place, table), !,
-    (   robot_base_pose([RX, RY, _]) -> true ; RX = TX, RY is TY - 1.0 ),
-    working_side(Place, [RX, RY], [NX, NY], _),
-    A is atan2(NY, NX).
-view_direction(Place, _, Yaw) :-
-    furniture_pose(Place, [_, _, Yaw]).
-
-% ---------------------------------------------------------------------------------------
-% Table setting
-
-cover_items([plate, cup, fork, knife]).
-
-cover_item(Persons, Person, Type) :-
-    cover_items(Items),
-    member(Person, Persons),
-    member(Type, Items).
-
-cover_designators(Person, Type, Entity, Location) :-
-    Entity = some(entity, [type(Type), status(clean), matches(preferred_entities(Person))]),
-    Location = some(location, [on(table), at(preferred_seating_location(Person, table)),
-                               matches(entity_cover_location(Type))]).

@@ -23,8 +23,9 @@ so that the entity is put down at the height it was taken from and the hand with
 along its approach. The core helpers (entity_object/2, hand_position/2,
 robot_parameter/2, ...) are called in module heuristics, which imports this module.
 
-    ?- grasping_heuristics:release_opening(some(entity, [type(cup)]), Opening).
-    Opening = 0.09.
+    ?- heuristics:designator_id(some(entity, [type(cup)]), Cup),
+       grasping_heuristics:release_opening(Cup, Opening).
+    Opening = 0.1.          % once a cup (8 cm across) is believed
 */
 
 % ---------------------------------------------------------------------------------------
