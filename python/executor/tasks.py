@@ -235,14 +235,15 @@ Handler = Callable[[Failure, int, Context], Decision]
 
 
 class WithFailureHandling(Task):
-    """Runs ``body``; on failure asks ``handler`` (failure, attempts so far) what to do."""
+    """Runs ``body``; on failure asks ``handler`` what to do, with the number of failures
+    of that kind so far (one retry budget a kind, as CRAM's named retry counters)."""
 
     kind = "with_failure_handling"
 
     def __init__(self, body: Any, handler: Handler, parent: Task | None = None, label: str = "") -> None:
         super().__init__(body, parent, label)
         self.handler = handler
-        self.attempts = 0
+        self.attempts: dict[str, int] = {}
         self.propagating: Failure | None = None
         self.current: Task | None = None
 
@@ -258,11 +259,11 @@ class WithFailureHandling(Task):
             self.succeed(ctx, self.current.result)
         elif status is TaskStatus.FAILED:
             failure = self.current.failure
-            self.attempts += 1
-            decision = self.handler(failure, self.attempts, ctx)
+            attempt = self.attempts[failure.kind] = self.attempts.get(failure.kind, 0) + 1
+            decision = self.handler(failure, attempt, ctx)
             ctx.trace.emit("recover", self.id, ctx.time, failure=failure.kind,
                            origin={"goal": failure.goal, "time": round(failure.time, 6)},
-                           decision=decision.action, attempt=self.attempts, reason=decision.reason)
+                           decision=decision.action, attempt=attempt, reason=decision.reason)
             if decision.action == "retry":
                 body = self.spec if decision.recovery is None else {
                     "op": "seq", "children": [decision.recovery, self.spec]}
