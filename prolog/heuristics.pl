@@ -98,6 +98,12 @@ hand_position(Hand, Position) :-
     ;   throw_failure(hand_unavailable, _{hand: Hand, reason: "hand position unknown"})
     ).
 
+%   backed_off_pose(+Distance, -Pose): Distance straight back from the robot's pose.
+backed_off_pose(Distance, [X, Y, Yaw]) :-
+    robot_base_pose([X0, Y0, Yaw]),
+    X is X0 - Distance*cos(Yaw),
+    Y is Y0 - Distance*sin(Yaw).
+
 hypot(DX, DY, D) :-
     D is sqrt(DX*DX + DY*DY).
 

@@ -45,7 +45,8 @@ recovery_rule(entity_picked_up, entity_lost, 2,
                          tell(object_moved(goal_arg(1))),
                          achieve(arms_idle),
                          achieve(entity_perceived(goal_arg(1)))]))).
-recovery_rule(entity_picked_up, navigation_blocked, 2, retry(seq([]))).
+recovery_rule(entity_picked_up, navigation_blocked, 2,
+              retry(seq([achieve(arms_idle), achieve(robot_backed_off(0.15))]))).
 % No trajectory reaches the entity where it is believed to be: look again, closer.
 recovery_rule(entity_picked_up, location_unreachable, 2,
               retry(seq([tell(object_moved(goal_arg(1))),
@@ -53,7 +54,8 @@ recovery_rule(entity_picked_up, location_unreachable, 2,
                          achieve(entity_perceived(goal_arg(1)))]))).
 recovery_rule(entity_put_down, location_occupied, 3, retry(seq([]))).
 recovery_rule(entity_unhanded, grip_failure, 2, retry(seq([]))).
-recovery_rule(entity_put_down, navigation_blocked, 2, retry(seq([]))).
+recovery_rule(entity_put_down, navigation_blocked, 2,
+              retry(seq([achieve(robot_backed_off(0.15))]))).
 recovery_rule(entity_transported, grip_failure, 1,
               retry(seq([achieve(gripper_dried(left)), achieve(gripper_dried(right))]))).
 recovery_rule(entity_transported, entity_lost, 1,

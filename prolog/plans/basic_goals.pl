@@ -32,6 +32,14 @@ plans:plan(robot_at_pose_slowly([X, Y, Yaw], MaxVelocity),
           description: "Drive the base slowly, as when it pulls a drawer open with a hand on its handle."
         }).
 
+plans:plan(robot_backed_off(Distance),
+    plan{ level: basic_goal,
+          inputs: [distance-Distance],
+          heuristics: [backed_off_pose(Distance, [X, Y, Yaw])],
+          subgoals: perform(base_navigate, _{x: X, y: Y, yaw: Yaw, max_vel: 0.2}),
+          description: "Back the base off a little, straight away from what it faces, to get clear of what it ran into."
+        }).
+
 plans:plan(robot_turned(Angle),
     plan{ level: basic_goal,
           inputs: [angle-Angle],
