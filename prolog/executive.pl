@@ -141,6 +141,7 @@ tellable(belief_placed(_, _)).
 tellable(object_moved(_)).
 tellable(entity_released(_)).
 tellable(closing_deferred(_)).
+tellable(hands_checked).
 tellable(closing_done(_)).
 
 tell_fact(belief_holding(Hand, Entity)) :-
@@ -151,6 +152,13 @@ tell_fact(belief_released(Hand)) :-
 tell_fact(belief_placed(Entity, _Point)) :-
     heuristics:entity_object(Entity, Object),
     object_moved(Object).
+tell_fact(hands_checked) :-
+    forall(( hand_holding(Hand, _),
+             memberchk(Hand, [left, right]),
+             robot_state(touch, Touch),
+             get_dict(Hand, Touch, Fingers),
+             Fingers \== [true, true] ),
+           belief_released(Hand)).
 tell_fact(closing_deferred(Container)) :-
     (   heuristics:closing_deferred(Container) -> true
     ;   assertz(heuristics:closing_deferred(Container))

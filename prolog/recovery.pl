@@ -29,7 +29,8 @@ recovery_rule(entity_gripped, grip_failure, 1,
               propagate(seq([tell(belief_released(goal_arg(2))),
                              achieve(arms_idle)]))).
 recovery_rule(entity_picked_up, grip_failure, 1,
-              retry(seq([tell(object_moved(goal_arg(1))),
+              retry(seq([tell(hands_checked),
+                         tell(object_moved(goal_arg(1))),
                          achieve(arms_idle),
                          achieve(entity_perceived(goal_arg(1)))]))).
 % Gripping failed again where the entity was seen anew: a wet, slippery gripper is the
@@ -40,8 +41,11 @@ recovery_rule(entity_picked_up, grip_failure, 3,
                          achieve(gripper_dried(right)),
                          tell(object_moved(goal_arg(1))),
                          achieve(entity_perceived(goal_arg(1)))]))).
+recovery_rule(entity_retracted, location_unreachable, 1,
+              retry(seq([achieve(entity_withdrawn_planned(goal_arg(1), goal_arg(2)))]))).
 recovery_rule(entity_picked_up, entity_lost, 2,
               retry(seq([tell(belief_released(goal_arg(2))),
+                         achieve(hand_opened_to(goal_arg(2), 0.1, 0.05)),
                          tell(object_moved(goal_arg(1))),
                          achieve(arms_idle),
                          achieve(entity_perceived(goal_arg(1)))]))).
@@ -49,7 +53,8 @@ recovery_rule(entity_picked_up, navigation_blocked, 2,
               retry(seq([achieve(arms_idle), achieve(robot_backed_off(0.15))]))).
 % No trajectory reaches the entity where it is believed to be: look again, closer.
 recovery_rule(entity_picked_up, location_unreachable, 2,
-              retry(seq([tell(object_moved(goal_arg(1))),
+              retry(seq([tell(hands_checked),
+                         tell(object_moved(goal_arg(1))),
                          achieve(arms_idle),
                          achieve(entity_perceived(goal_arg(1)))]))).
 recovery_rule(entity_put_down, location_occupied, 3, retry(seq([]))).
@@ -58,6 +63,11 @@ recovery_rule(entity_put_down, navigation_blocked, 2,
               retry(seq([achieve(robot_backed_off(0.15))]))).
 recovery_rule(entity_transported, grip_failure, 1,
               retry(seq([achieve(gripper_dried(left)), achieve(gripper_dried(right))]))).
+recovery_rule(entity_transported, location_unreachable, 1,
+              retry(seq([tell(hands_checked),
+                         achieve(arms_idle),
+                         tell(object_moved(goal_arg(1))),
+                         achieve(entity_perceived(goal_arg(1)))]))).
 recovery_rule(entity_transported, entity_lost, 1,
               retry(seq([tell(entity_released(goal_arg(1))),
                          achieve(arms_idle),

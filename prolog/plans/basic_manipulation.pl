@@ -112,11 +112,19 @@ plans:plan(entity_retracted(Entity, Hand),
           inputs: [entity-Entity, hand-Hand],
           heuristics: [one_hand(Hand), retract_points(Entity, Hand, Out, Carry, Grasp)],
           subgoals: monitor(not(touching(Hand)), entity_lost,
-                            seq([ try_in_order([ achieve(hand_at_pose_via(Hand, Out, Grasp, [])),
-                                                 achieve(hand_at_pose(Hand, Out, Grasp)) ]),
+                            seq([ achieve(hand_at_pose_via(Hand, Out, Grasp, [])),
                                   achieve(hand_at_pose(Hand, Carry, Grasp)) ])),
-          recover: [entity_lost],
+          recover: [entity_lost, location_unreachable],
           description: "Withdraw the lifted entity out of the furniture and hold it in the carry pose."
+        }).
+
+plans:plan(entity_withdrawn_planned(Entity, Hand),
+    plan{ level: basic_manipulation,
+          inputs: [entity-Entity, hand-Hand],
+          heuristics: [one_hand(Hand), retract_points(Entity, Hand, Out, _Carry, Grasp)],
+          subgoals: monitor(not(touching(Hand)), entity_lost,
+                            achieve(hand_at_pose(Hand, Out, Grasp))),
+          description: "Withdraw the held entity out of the furniture on a planned path, when the straight way back is out of reach."
         }).
 
 plans:plan(entity_dropped(Entity, Hand, Location),

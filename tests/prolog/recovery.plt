@@ -8,7 +8,8 @@
 failure(Kind, _{id: 1, kind: Kind, goal: "gripper", time: 3.0, parameters: _{}}).
 
 test(grip_failure_in_pick_up_is_retried_after_perceiving_again,
-     [true(Steps == [tell(object_moved(desig_1)), achieve(arms_idle), achieve(entity_perceived(desig_1))])]) :-
+     [true(Steps == [tell(hands_checked), tell(object_moved(desig_1)), achieve(arms_idle),
+                     achieve(entity_perceived(desig_1))])]) :-
     failure(grip_failure, F),
     recovery_decision(entity_picked_up(desig_1, right), F, 1, retry(seq(Steps))).
 
