@@ -58,7 +58,7 @@ camera_angles_towards([X, Y, Z], Pan, Tilt) :-
 view_pose(Place, [X, Y, Yaw], Tilt) :-
     view_target(Place, [TX, TY, TZ]),
     view_direction(Place, [TX, TY], A),
-    view_distance(Place, Dist),
+    view_distance(Place, A, Dist),
     X is TX + cos(A)*Dist,
     Y is TY + sin(A)*Dist,
     Yaw is A + pi,
@@ -66,13 +66,17 @@ view_pose(Place, [X, Y, Yaw], Tilt) :-
     heuristics:robot_parameter(camera_behind_centre, CB),
     Tilt is atan2(CH - TZ, Dist + CB).
 
-%   The base stands view_distance from the face it looks at.
-view_distance(Place, Dist) :-
+%   The base stands a view distance from the face it looks at, in direction A from the
+%   middle of the place: a table's half length or half width, as A points.
+view_distance(Place, A, Dist) :-
     heuristics:robot_parameter(view_distance, D0),
+    furniture_size(Place, [D, W|_]),
     (   furniture(Place, table)
     ->  heuristics:robot_parameter(table_view_distance, DT),
-        furniture_size(Place, [_, W|_]), Dist is DT + W/2
-    ;   furniture_size(Place, [D|_]), Dist is D0 + D/2
+        furniture_pose(Place, [_, _, Yaw]),
+        (   abs(cos(A - Yaw)) > 0.5 -> Half is D/2 ; Half is W/2 ),
+        Dist is DT + Half
+    ;   Dist is D0 + D/2
     ).
 
 %   What to look at: the middle of the levels of a container (the drawer pulled out),
