@@ -22,6 +22,10 @@ class Oracle:
         self.calls.append(("reachable", arm, x, y, z, grasp))
         return arm == "right" and x < 3.0
 
+    def within_reach(self, arm: str, x: float, y: float, z: float, grasp: str) -> bool:
+        self.calls.append(("within_reach", arm, x, y, z, grasp))
+        return arm == "right" and x < 3.0
+
     def base_pose_free(self, x: float, y: float) -> bool:
         return True
 
