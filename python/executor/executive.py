@@ -68,7 +68,8 @@ class Executive:
         self._last_state: dict[str, Any] = {}
         self._sensing = 0.0
         # Per control tick: the executive's own reasoning (beliefs, fluents, the task
-        # tree), without the simulated sensors it reads, when a run measures ticks.
+        # tree), without the simulated sensors it reads and the robot interface's own
+        # motion planning when it starts a basic goal, when a run measures ticks.
         self.tick_seconds: list[float] = []
 
     def perceive_now(self) -> None:
@@ -119,7 +120,7 @@ class Executive:
             self.perceive_now()
             while True:
                 t0 = wallclock.perf_counter() if measure_ticks else 0.0
-                sensing0 = self._sensing
+                robot0 = self._sensing + self.interpreter.robot_start_seconds
                 ctx.time = self.sim.time
                 ctx.tick = ticks
                 self._update_robot_state()
@@ -127,7 +128,8 @@ class Executive:
                     self.perceive_now()
                 status = root.tick(ctx)
                 if measure_ticks:
-                    self.tick_seconds.append(wallclock.perf_counter() - t0 - (self._sensing - sensing0))
+                    robot = self._sensing + self.interpreter.robot_start_seconds - robot0
+                    self.tick_seconds.append(wallclock.perf_counter() - t0 - robot)
                 if status.ended:
                     break
                 if self.sim.time >= time_limit:

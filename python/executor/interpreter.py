@@ -7,6 +7,7 @@ designator to what the camera sees now) and ``tell`` (a belief update).
 """
 from __future__ import annotations
 
+import time
 from typing import Any, Callable, Protocol
 
 from .bridge import KnowledgeBase
@@ -43,6 +44,7 @@ class Interpreter:
         self.fluents = fluents
         self.perceive_now = perceive_now
         self.odometer = odometer
+        self.robot_start_seconds = 0.0   # wall time the robot interface spends starting goals
         self.failures_reported = 0
 
     def __call__(self, spec: Any, parent: Task | None) -> Task:
@@ -172,10 +174,13 @@ class Perform(Task):
 
     def on_start(self, ctx: Context) -> None:
         self.odometer_at_start = dict(self.interpreter.odometer())
+        t0 = time.perf_counter()
         try:
             self.handle = self.interpreter.robot.start(self.goal, self.params)
         except (ValueError, KeyError, TypeError) as error:
             raise PlanError(f"basic goal {self.goal} {self.params}: {error}") from None
+        finally:
+            self.interpreter.robot_start_seconds += time.perf_counter() - t0
 
     def on_tick(self, ctx: Context) -> None:
         status = self.handle.status.name
