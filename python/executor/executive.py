@@ -153,11 +153,12 @@ class Executive:
 
 
 def robot_state_dict(state: Any) -> dict[str, Any]:
-    """What the beliefs keep of the robot's own state each tick."""
+    """What the beliefs keep of the robot's own state each tick, to a tenth of a
+    millimetre (and radian), so that a robot at rest sends no change."""
     return {"time": round(state.time, 6),
-            "base": [state.base.x, state.base.y, state.base.yaw],
+            "base": [round(state.base.x, 4), round(state.base.y, 4), round(state.base.yaw, 4)],
             "moving": state.base_moving,
-            "hand_positions": {arm: list(pos) for arm, pos in state.hands.items()},
+            "hand_positions": {arm: [round(v, 4) for v in pos] for arm, pos in state.hands.items()},
             "idle": dict(state.idle),
             "touch": {hand: list(t) for hand, t in state.touch.items()},
             "wet": dict(state.wet)}
