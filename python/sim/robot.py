@@ -64,6 +64,7 @@ class Robot:
         self._base = Pose2D(*start)
         self._base_velocity = (0.0, 0.0, 0.0)
         self.running: dict[str, tuple[GoalHandle, Any]] = {}
+        self._floor_grid: tuple[tuple, FloorGrid] | None = None
         self.tails: dict[str, Any] = {}
         self.grasp_hooks: list[Callable[[str, int], None]] = []
         for arm in ARMS:
@@ -189,7 +190,12 @@ class Robot:
                 lo, hi = p.getAABB(body, physicsClientId=self.client)
                 centre = np.array([(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2])
                 rects.append((centre, np.diag([(hi[0] - lo[0]) / 2, (hi[1] - lo[1]) / 2])))
-        return FloorGrid(self.sim.world.room_size, rects)
+        key = tuple(round(float(v), 4) for centre, axes in rects for v in (*centre, *axes.ravel()))
+        if self._floor_grid is None or self._floor_grid[0] != key:
+            # The clearance grid costs a pass over the floor a box; the floor plan changes
+            # only when a door, a drawer or an obstacle moves.
+            self._floor_grid = (key, FloorGrid(self.sim.world.room_size, rects))
+        return self._floor_grid[1]
 
     def hands_held(self) -> set[int]:
         return {g.body for g in self.hands.grasps.values()}
