@@ -58,7 +58,8 @@ robot_parameter(camera_height, 1.45).
 robot_parameter(camera_behind_centre, 0.12).
 robot_parameter(finger_velocity, 0.05).      % m/s
 robot_parameter(lift_height, 0.12).
-robot_parameter(lift_height_inside, 0.03).
+robot_parameter(lift_height_inside, 0.03).   % under a cupboard's board
+robot_parameter(lift_height_drawer, 0.15).   % over a drawer's front panel
 robot_parameter(approach_height, 0.10).
 robot_parameter(pose_tolerance, 0.05).
 robot_parameter(yaw_tolerance, 0.1).
@@ -259,15 +260,19 @@ hand_travel_cost(Entity, Location, Hand, Cost) :-
 % Standing poses
 
 %   approach_reachable_from(+Entity, +Hand, +Pose): the geometry oracle does not say
-%   that the hand cannot reach the point in front of the entity from Pose (a side
-%   approach along the heading of Pose; unknown without an oracle).
+%   that the hand cannot reach the entity's pre-grasp point from Pose: in front of it
+%   along the heading of Pose for a side grasp, above it for a top grasp, as its class
+%   prefers (unknown without an oracle).
 approach_reachable_from(Entity, Hand, [BX, BY, Yaw]) :-
     entity_object(Entity, Object),
     object_pose(Object, [X, Y, Z|_]),
     robot_parameter(handle_approach, A),
-    AX is X - A*cos(Yaw),
-    AY is Y - A*sin(Yaw),
-    geometric_property(reachable_from(Hand, [BX, BY, Yaw], [AX, AY, Z], side), Answer),
+    (   object_property(Object, grasp_approaches, [Grasp|_]) -> true ; Grasp = side ),
+    (   Grasp == top
+    ->  AX = X, AY = Y, AZ is Z + A
+    ;   AX is X - A*cos(Yaw), AY is Y - A*sin(Yaw), AZ = Z
+    ),
+    geometric_property(reachable_from(Hand, [BX, BY, Yaw], [AX, AY, AZ], Grasp), Answer),
     Answer \== false.
 
 %!  grip_standing_pose(+Entity, +Hand, -Pose) is det.

@@ -131,7 +131,10 @@ object_height(Object, H) :-
 lift_position(Entity, Hand, [X, Y, Z], Grasp) :-
     heuristics:entity_object(Entity, Object),
     heuristics:hand_position(Hand, [X, Y, Z0]),
-    (   depth_inside_furniture([X, Y], Depth), Depth > 0.0
+    (   heuristics:furniture_at_point([X, Y], Furniture),
+        furniture(Furniture, drawer)
+    ->  heuristics:robot_parameter(lift_height_drawer, H)
+    ;   depth_inside_furniture([X, Y], Depth), Depth > 0.0
     ->  heuristics:robot_parameter(lift_height_inside, H)
     ;   heuristics:robot_parameter(lift_height, H)
     ),

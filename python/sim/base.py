@@ -111,7 +111,7 @@ class BaseNavigate(BaseController):
         grid = robot.floor_grid(extra)
         if not grid.free(*self.goal):
             raise GoalError("location_unreachable", reason="the goal pose is inside furniture or an obstacle",
-                            x=self.goal[0], y=self.goal[1])
+                            x=self.goal[0], y=self.goal[1], clearance=round(grid.clearance_at(*self.goal), 3))
         x, y, _ = robot.base_pose()
         path: list[tuple[float, float]] = [(x, y)]
         for target in [*self.waypoints, self.goal]:
