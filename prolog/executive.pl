@@ -34,7 +34,8 @@ as dicts of janus-friendly values:
 Node dicts: seq, par, pursue, try_in_order (children); with_failure_handling (body,
 goal); monitor (condition, failure, body); achieve (goal); perform (goal, params);
 perceive (designator); wait_for (condition, timeout, failure); whenever (condition,
-body); tell (fact); fail (failure). A condition is a dict _{f: Name, args: Args}
+body); loop (body); tell (fact); and, as the whole plan of a goal whose heuristics
+found no way, fail (failure). A condition is a dict _{f: Name, args: Args}
 or an atom, with believed/1 holding its query as text.
 */
 
@@ -275,6 +276,8 @@ plan_dict(wait_for(C, Timeout, K), _{op: wait_for, condition: CD, timeout: Timeo
     condition_dict(C, CD).
 plan_dict(whenever(C, B), _{op: whenever, condition: CD, body: D}) :- !,
     condition_dict(C, CD), plan_dict(B, D).
+plan_dict(loop(B), _{op: loop, body: D}) :- !,
+    plan_dict(B, D).
 plan_dict(tell(F), _{op: tell, fact: T}) :- !,
     goal_text(F, T).
 plan_dict(Node, _) :-

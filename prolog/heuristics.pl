@@ -204,14 +204,16 @@ articulation_believed_at(Part, Position) :-
 % ---------------------------------------------------------------------------------------
 % Hands
 
-%!  gripping_hand(+Entity, ?Hand) is semidet.
+%!  gripping_hand(+Entity, ?Hand) is det.
 %
 %   A free hand that can grip the entity, or `both` for entities that need two.
 %   A hand chosen by a higher-level plan is kept when it is free.
+%
+%   @throws plan_failure(hand_unavailable, Context) when no such hand is free.
 
 gripping_hand(Entity, Hand) :-
     entity_object(Entity, Object),
-    (   nonvar(Hand), Hand \== any
+    (   nonvar(Hand)
     ->  (   hand_can_grip(Hand, Object) -> true
         ;   throw_failure(hand_unavailable, _{entity: Object, hand: Hand})
         )
@@ -219,6 +221,15 @@ gripping_hand(Entity, Hand) :-
     ->  Hand = H
     ;   throw_failure(hand_unavailable, _{entity: Object})
     ).
+
+%!  chosen_hand(+Entity, +Requested, -Hand) is det.
+%
+%   The hand to grip Entity with: Requested, or a free hand that can grip it when
+%   Requested is `any`.
+
+chosen_hand(Entity, Requested, Hand) :-
+    (   Requested == any -> true ; Hand = Requested ),
+    gripping_hand(Entity, Hand).
 
 hand_can_grip(Hand, Object) :-
     designator_solution(some(hand, [hand_free, gripable_with(Object)]), Hand), !.

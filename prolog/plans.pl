@@ -28,8 +28,8 @@ A plan is a clause of plan/2: the goal it achieves and its slots
 Control structures in Body: seq/1, par/1, pursue/1, try_in_order/1,
 with_failure_handling/2, monitor/3 (Condition, FailureKind, Body), achieve/1,
 perform/2 (a basic goal of the robot interface and its parameter dict), perceive/1,
-wait_for/1, wait_for/3 (Condition, Timeout, FailureKind), whenever/2, tell/1 (a belief
-update), and for_each(Generator, Step) and try_each(Generator, Step), a seq/1 or a
+wait_for/1, wait_for/3 (Condition, Timeout, FailureKind), whenever/2, loop/1 (the body
+again and again, inside a pursue/1), tell/1 (a belief update), and for_each(Generator, Step) and try_each(Generator, Step), a seq/1 or a
 try_in_order/1 of Step for each solution of the heuristic Generator. A new plan is a new clause of plan/2: the executive interprets it as data.
 
     ?- subgoal_of(entity_picked_up, S).
@@ -119,6 +119,7 @@ control_rebuild(try_in_order(_), L, try_in_order(L)).
 control_rebuild(with_failure_handling(_, G), [B], with_failure_handling(B, G)).
 control_rebuild(monitor(C, K, _), [B], monitor(C, K, B)).
 control_rebuild(whenever(C, _), [B], whenever(C, B)).
+control_rebuild(loop(_), [B], loop(B)).
 
 call_heuristic(Heuristic) :-
     call(heuristics:Heuristic).
@@ -225,6 +226,7 @@ control_children(try_in_order(L), L) :- is_list(L).
 control_children(with_failure_handling(B, _), [B]).
 control_children(monitor(_, _, B), [B]).
 control_children(whenever(_, B), [B]).
+control_children(loop(B), [B]).
 control_children(for_each(_, B), [B]).
 control_children(try_each(_, B), [B]).
 
@@ -308,6 +310,7 @@ node_shape(with_failure_handling(B, _), [B]).
 
 node_shape(monitor(_, Kind, B), [B]) :- check_failure_kind(Kind).
 node_shape(whenever(_, B), [B]).
+node_shape(loop(B), [B]).
 node_shape(for_each(_, B), [B]).
 node_shape(try_each(_, B), [B]).
 node_shape(achieve(G), []) :- check_goal(G).

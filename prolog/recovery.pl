@@ -44,8 +44,8 @@ recovery_rule(entity_picked_up, grip_failure, 3,
 recovery_rule(entity_retracted, location_unreachable, 1,
               retry(seq([achieve(entity_withdrawn_planned(goal_arg(1), goal_arg(2)))]))).
 recovery_rule(entity_picked_up, entity_lost, 2,
-              retry(seq([tell(belief_released(goal_arg(2))),
-                         achieve(hand_opened_to(goal_arg(2), 0.1, 0.05)),
+              retry(seq([tell(entity_released(goal_arg(1))),
+                         achieve(empty_grippers_opened),
                          tell(object_moved(goal_arg(1))),
                          achieve(arms_idle),
                          achieve(entity_perceived(goal_arg(1)))]))).

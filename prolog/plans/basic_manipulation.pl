@@ -37,6 +37,13 @@ plans:plan(wrist_turned(Hand, Angle),
           description: "Turn the wrist, with what the hand holds."
         }).
 
+plans:plan(empty_grippers_opened,
+    plan{ level: basic_manipulation,
+          heuristics: [opening_velocity(left, V)],
+          subgoals: for_each(empty_hand(Hand), achieve(hand_opened_to(Hand, 0.1, V))),
+          description: "Open the grippers of the hands that hold nothing, so that nothing stays wedged between their fingers."
+        }).
+
 plans:plan(arms_idle,
     plan{ level: basic_manipulation,
           subgoals: for_each(empty_hand(Hand), achieve(arm_at_idle_pose(Hand))),

@@ -60,10 +60,9 @@ plans:plan(content_stirred_with(Container, Tool, Condition),
           inputs: [container-Container, tool-Tool, until-Condition],
           heuristics: [ holding_hand(Tool, Hand),
                         stirring_circle(Container, Above, Circle) ],
-          subgoals: pursue([ wait_for(believed(Condition)),
-                             whenever(not(believed(Condition)),
-                                      seq([ achieve(hand_at_pose(Hand, Above, top)),
-                                            achieve(hand_at_pose_via(Hand, Above, top, Circle)) ])) ]),
+          subgoals: seq([ achieve(hand_at_pose(Hand, Above, top)),
+                          pursue([ wait_for(believed(Condition)),
+                                   loop(achieve(hand_at_pose_via(Hand, Above, top, Circle))) ]) ]),
           description: "Stir with the tool in hand, round and round, until the condition holds."
         }).
 

@@ -37,11 +37,11 @@ plans:plan(place_inspected(Place),
         }).
 
 % Figure 4 of the paper.
-plans:plan(entity_picked_up(Entity, Hand),
+plans:plan(entity_picked_up(Entity, Requested),
     plan{ level: higher_level,
-          inputs: [entity-Entity, hand-Hand],
+          inputs: [entity-Entity, hand-Requested],
           heuristics: [ entity_container(Entity, Container),
-                        gripping_hand(Entity, Hand),
+                        chosen_hand(Entity, Requested, Hand),
                         grip_standing_pose(Entity, Hand, Pose) ],
           prepare: [enclosing_entity_opened(Entity, Container)],
           subgoals: seq([ achieve(robot_at_pose_with_end_vel(Pose, 0.0)),

@@ -32,7 +32,7 @@ def build_parser() -> argparse.ArgumentParser:
     trials = sub.add_parser("trials", help="run a goal over many seeds and report the success rate")
     trials.add_argument("goal")
     trials.add_argument("--seeds", default="0-19", help="a range A-B or a list A,B,C (default 0-19)")
-    trials.add_argument("--out", type=Path, help="write one JSON line per trial to this file")
+    trials.add_argument("--out", type=Path, help="append one JSON line per trial to this file")
     _run_options(trials, seed=False)
 
     query = sub.add_parser("query", help="print a Prolog query's solutions as JSON")

@@ -65,10 +65,14 @@ def parse_seeds(text: str) -> list[int]:
     try:
         if "-" in text:
             first, last = (int(t) for t in text.split("-", 1))
-            return list(range(first, last + 1))
-        return [int(t) for t in text.split(",")]
+            seeds = list(range(first, last + 1))
+        else:
+            seeds = [int(t) for t in text.split(",")]
     except ValueError:
         raise ValueError(f"--seeds {text!r}: expected A-B or A,B,C") from None
+    if not seeds:
+        raise ValueError(f"--seeds {text!r}: no seeds in that range")
+    return seeds
 
 
 def trials_command(args: argparse.Namespace, inputs: dict[str, str]) -> int:
@@ -86,6 +90,8 @@ def trials_command(args: argparse.Namespace, inputs: dict[str, str]) -> int:
                 out.flush()
             if sys.stderr.isatty():
                 print(f"\r{i + 1}/{len(seeds)} trials", end="", file=sys.stderr)
+        if sys.stderr.isatty():
+            print(file=sys.stderr)
     finally:
         if out is not None:
             out.close()

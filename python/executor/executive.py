@@ -17,7 +17,7 @@ from .conditions import FluentRegistry
 from .interpreter import Interpreter
 from .statistics import execution_statistics
 from .tasks import Context, Task, TaskStatus
-from .trace import Trace
+from .trace import Trace, TraceEvent
 
 Q_RESET = "executive:executive_reset"
 Q_CHECK = "plans:plan_check"
@@ -105,9 +105,16 @@ class Executive:
             self.odometer[arm] += math.dist(last["hand_positions"][arm], current["hand_positions"][arm])
 
     def run(self, goal: str, seed: int, time_limit: float = 1800.0, measure_ticks: bool = False) -> RunResult:
-        """Achieve ``goal`` (a goal term as text); returns when it ended or time ran out."""
+        """Achieve ``goal`` (a goal term as text); returns when it ended or the simulated
+        clock reached ``time_limit`` (absolute, in the simulator's seconds). The result
+        speaks of this run only, even when the simulator or the trace served others."""
         self.kb.once(Q_RESET)
         self._last_state = {}
+        self.odometer.update({k: 0.0 for k in self.odometer})
+        self.interpreter.failures_reported = 0
+        self.tick_seconds.clear()
+        first_event = len(self.trace.events)
+        started = self.sim.time
         self.kb.once(Q_CHECK)
         self.kb.once(Q_CONNECT, {"O": self.sim.geometry()})
         ctx = Context(trace=self.trace, make=self.interpreter, time=self.sim.time)
@@ -141,15 +148,16 @@ class Executive:
             self.kb.once(Q_DISCONNECT)
         wall = wallclock.perf_counter() - wall0
         success = root.status is TaskStatus.SUCCEEDED
+        events = self.trace.events[first_event:]
         return RunResult(goal=goal, seed=seed, success=success, sim_time_s=self.sim.time,
                          wall_time_s=wall, step_time_s=self.sim.step_seconds - step0, ticks=ticks,
                          failure=root.failure.to_dict() if root.failure else None,
-                         failures=failure_summary(self.trace),
+                         failures=failure_summary(events),
                          injected_faults=[{"kind": f.kind, "time": round(f.time, 3), "detail": f.detail}
-                                          for f in self.sim.injected_faults()],
+                                          for f in self.sim.injected_faults() if f.time >= started],
                          statistics={name: {"duration_s": round(s.duration_s, 3), "count": s.count,
                                             "sum": round(s.total, 3), "unit": s.unit}
-                                     for name, s in execution_statistics(self.trace).items()})
+                                     for name, s in execution_statistics(events).items()})
 
 
 def robot_state_dict(state: Any) -> dict[str, Any]:
@@ -164,13 +172,13 @@ def robot_state_dict(state: Any) -> dict[str, Any]:
             "wet": dict(state.wet)}
 
 
-def failure_summary(trace: Trace) -> list[dict[str, Any]]:
+def failure_summary(events: list[TraceEvent]) -> list[dict[str, Any]]:
     """Each failure that reached a plan's recover slot or a choice of alternatives, once,
     with whether it was recovered (a handler on its way up retried, returned or took the
     next alternative, and that task succeeded)."""
-    ends = {e.task: e.data.get("status") for e in trace.of_kind("end")}
+    ends = {e.task: e.data.get("status") for e in events if e.event == "end"}
     seen: dict[tuple[str, float, str], dict[str, Any]] = {}
-    for event in trace.of_kind("recover"):
+    for event in (e for e in events if e.event == "recover"):
         origin = event.data.get("origin", {})
         key = (event.data["failure"], origin.get("time", event.time), origin.get("goal", ""))
         entry = seen.setdefault(key, {"kind": key[0], "goal": key[2], "time": round(key[1], 3),

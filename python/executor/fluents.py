@@ -21,7 +21,8 @@ class Fluent:
         self.name = name
         self._value = value
         self.pulses = 0
-        self._observers: weakref.WeakSet[CompositeFluent] = weakref.WeakSet()
+        # Insertion-ordered, so that a network notifies in the same order every run.
+        self._observers: weakref.WeakKeyDictionary[CompositeFluent, None] = weakref.WeakKeyDictionary()
 
     @property
     def value(self) -> Any:
@@ -33,12 +34,12 @@ class Fluent:
             return False
         self._value = value
         self.pulses += 1
-        for observer in list(self._observers):
+        for observer in list(self._observers.keys()):
             observer.recompute()
         return True
 
     def observe(self, composite: CompositeFluent) -> None:
-        self._observers.add(composite)
+        self._observers[composite] = None
 
     def __repr__(self) -> str:
         return f"Fluent({self.name}={self._value!r})"

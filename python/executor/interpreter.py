@@ -13,7 +13,7 @@ from typing import Any, Callable, Protocol
 from .bridge import KnowledgeBase
 from .conditions import FluentRegistry, compile_condition
 from .failures import Failure, PlanError, PlanFailure
-from .tasks import (Context, Decision, Fail, Monitor, Par, Pursue, Seq, Task, TaskStatus,
+from .tasks import (Context, Decision, Loop, Monitor, Par, Pursue, Seq, Task, TaskStatus,
                     TryInOrder, WaitFor, Whenever, WithFailureHandling)
 
 Q_PLAN = "executive:executive_plan(G, P)"
@@ -68,6 +68,8 @@ class Interpreter:
                            parent, label=_label(parent))
         if op == "whenever":
             return Whenever(compile_condition(spec["condition"], self.fluents), spec["body"], parent)
+        if op == "loop":
+            return Loop(spec["body"], parent)
         if op == "achieve":
             return Achieve(spec["goal"], self, parent)
         if op == "perform":
@@ -76,8 +78,6 @@ class Interpreter:
             return Perceive(spec["designator"], self, parent)
         if op == "tell":
             return Tell(spec["fact"], self, parent)
-        if op == "fail":
-            return Fail(failure_from_dict(spec["failure"], 0.0), parent, label=spec["failure"].get("goal", ""))
         raise PlanError(f"unknown control structure {op!r} in plan node {spec!r}")
 
     def _handler(self, goal: str) -> Callable[[Failure, int, Context], Decision]:
@@ -120,11 +120,9 @@ class Achieve(Task):
             self._report(ctx, "skipped")
             self.succeed(ctx)
             return
-        answer = kb.once(Q_PLAN, {"G": self.goal})
-        if answer is None:
-            raise PlanError(f"no plan for goal {self.goal}")
-        plan = answer["P"]
+        plan = kb.once(Q_PLAN, {"G": self.goal})["P"]
         if plan.get("op") == "fail":
+            self._report(ctx, "failed")
             raise PlanFailure(failure_from_dict(plan["failure"], ctx.time))
         self.body = self.child(ctx, plan)
 
@@ -135,6 +133,7 @@ class Achieve(Task):
             check = kb.once(Q_POSTCONDITION, {"G": self.goal})
             verdict = str(check["R"]) if check else "ok"
             if verdict != "ok":
+                self._report(ctx, "failed")
                 raise PlanFailure(Failure(verdict, goal=self.goal,
                                           parameters={"postcondition": "does not hold"}, time=ctx.time))
             self._report(ctx, "succeeded")
@@ -227,4 +226,5 @@ class Tell(Task):
 
     def on_tick(self, ctx: Context) -> None:
         self.interpreter.kb.once(Q_TELL, {"F": self.spec})
+        self.interpreter.fluents.refresh_beliefs()
         self.succeed(ctx)

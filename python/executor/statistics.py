@@ -10,7 +10,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from .trace import Trace
+from .trace import TraceEvent
 
 CLASSES = ("navigation", "turning", "left arm", "right arm")
 
@@ -25,21 +25,23 @@ class PlanClassStats:
 
 
 def plan_classes(goal: str, params: dict) -> list[str]:
+    """The classes of Figure 8 that a basic goal counts for."""
     if goal == "base_navigate":
         return ["navigation"]
     if goal == "base_turn":
         return ["turning"]
     if goal == "arms_pose":
         return ["left arm", "right arm"]
-    if goal in ("arm_pose", "arm_joints", "wrist_turn"):
-        return [f"{params.get('arm')} arm"]
+    if goal in ("arm_pose", "arm_joints", "wrist_turn") and params.get("arm") in ("left", "right"):
+        return [f"{params['arm']} arm"]
     return []
 
 
-def execution_statistics(trace: Trace) -> dict[str, PlanClassStats]:
+def execution_statistics(events: list[TraceEvent]) -> dict[str, PlanClassStats]:
+    """The statistics of the perform records among ``events`` (one run's)."""
     stats = {name: PlanClassStats(name, unit="deg" if name == "turning" else "m") for name in CLASSES}
-    starts = {e.task: e for e in trace.of_kind("start") if e.data.get("kind") == "perform"}
-    for end in trace.of_kind("end"):
+    starts = {e.task: e for e in events if e.event == "start" and e.data.get("kind") == "perform"}
+    for end in (e for e in events if e.event == "end"):
         start = starts.get(end.task)
         if start is None:
             continue

@@ -216,7 +216,7 @@ class TryInOrder(Seq):
                 continue
             return
         if last is None:
-            raise PlanFailure(Failure("object_not_found", goal=self.label))
+            raise PlanFailure(Failure("object_not_found", goal=self.label, time=ctx.time))
         self.fail(ctx, last)
 
 
@@ -364,14 +364,24 @@ class Whenever(Task):
             self.body = None
 
 
-class Fail(Task):
-    """Fails at once with a given failure: a plan node for a failure a heuristic found."""
 
-    kind = "fail"
+class Loop(Task):
+    """Runs ``body`` again each time it succeeds; fails when it fails. Never ends by
+    itself, so it lives inside a ``pursue`` (stir until the water boils)."""
 
-    def __init__(self, failure: Failure, parent: Task | None = None, label: str = "") -> None:
-        super().__init__(None, parent, label)
-        self.given = failure
+    kind = "loop"
+
+    def __init__(self, body: Any, parent: Task | None = None, label: str = "") -> None:
+        super().__init__(body, parent, label)
+        self.body: Task | None = None
+        self.rounds = 0
 
     def on_tick(self, ctx: Context) -> None:
-        raise PlanFailure(self.given)
+        if self.body is None:
+            self.rounds += 1
+            self.body = self.child(ctx, self.spec)
+        status = self.body.tick(ctx)
+        if status is TaskStatus.FAILED:
+            self.fail(ctx, self.body.failure)
+        elif status is TaskStatus.SUCCEEDED:
+            self.body = None

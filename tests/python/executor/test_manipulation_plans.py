@@ -25,11 +25,13 @@ def sim():
 def test_switching_the_hot_plate_on_and_off(kb, sim):
     trace = Trace()
     executive = Executive(sim, kb, trace)
-    assert executive.run("device_switched(hot_plate, on)", 1, time_limit=60).success
-    assert sim.processes.is_on("hot_plate")
-    assert executive.run("device_switched(hot_plate, off)", 1, time_limit=sim.time + 60).success
-    assert not sim.processes.is_on("hot_plate")
-    stats = execution_statistics(trace)
+    on = executive.run("device_switched(hot_plate, on)", 1, time_limit=60)
+    assert on.success and sim.processes.is_on("hot_plate")
+    assert on.statistics["navigation"]["count"] == 1
+    off = executive.run("device_switched(hot_plate, off)", 1, time_limit=sim.time + 60)
+    assert off.success and not sim.processes.is_on("hot_plate")
+    assert off.statistics["navigation"]["count"] == 0
+    stats = execution_statistics(trace.events)
     assert stats["navigation"].count >= 1 and stats["navigation"].total > 0.5
     assert stats["right arm"].count >= 4 and stats["right arm"].total > 0.3
 
