@@ -48,19 +48,25 @@ goal_text(Goal, Text) :-
 
 %!  executive_plan(+GoalText, -Plan:dict) is det.
 %
-%   The plan of the goal as a dict. A plan failure thrown by a heuristic comes back as
-%   a `fail` node with its kind and context.
+%   The plan of the goal as a dict: the first of its plans whose heuristics find
+%   values. When none does, a `fail` node with the kind and context of the first plan
+%   failure a heuristic threw.
 %
 %   @error existence_error(plan, Goal) if no plan achieves the goal.
 
 executive_plan(Text, Dict) :-
     goal_term(Text, Goal),
-    catch(( goal_plan(Goal, Plan) -> Found = true ; Found = false ),
-          plan_failure(Kind, Context),
-          ( Found = failed(Kind, Context) )),
-    (   Found == true
+    (   \+ \+ clause(plans:plan(Goal, _), true)
+    ->  true
+    ;   existence_error(plan, Goal)
+    ),
+    First = first(none),
+    (   plans:plan(Goal, Slots),
+        catch(plan_expansion(Goal, Slots, Plan),
+              plan_failure(Kind, Context),
+              ( First = first(none) -> nb_setarg(1, First, Kind-Context), fail ; fail ))
     ->  plan_dict(Plan, Dict)
-    ;   Found = failed(Kind, Context)
+    ;   First = first(Kind-Context)
     ->  failure_dict(Kind, Goal, Context, Dict)
     ;   failure_dict(location_unreachable, Goal, _{reason: "no plan applies"}, Dict)
     ).

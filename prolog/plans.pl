@@ -1,5 +1,6 @@
 :- module(plans,
           [ goal_plan/2,              % +Goal, -Plan
+            plan_expansion/3,         % +Goal, +Slots, -Plan
             plan_slot/3,              % ?GoalName, ?Slot, ?Value
             subgoal_of/2,             % ?GoalName, ?SubgoalName
             goal_holds/1,             % +Goal
@@ -8,7 +9,7 @@
             basic_goal/2              % ?Name, ?Params
           ]).
 :- use_module(library(error), [must_be/2, existence_error/2, domain_error/2, type_error/2]).
-:- use_module(library(lists), [append/2, member/2]).
+:- use_module(library(lists), [append/2, append/3, member/2]).
 :- use_module(library(apply), [maplist/2, maplist/3]).
 
 /** <module> The plan library: plans in the structure of the paper's Figure 3
@@ -22,7 +23,9 @@ A plan is a clause of plan/2: the goal it achieves and its slots
                      prepare: Prepare,         % auxiliary goals achieved first
                      subgoals: Body,           % a control structure
                      cleanup: Cleanup,         % auxiliary goals achieved last
-                     recover: Kinds,           % failure kinds recovery.pl handles
+                     recover: Kinds,           % failure kinds it expects; with the
+                                               % kinds of its recovery_rule/4 clauses
+                                               % (recovery.pl), plan_slot/3's recover
                      description: Text }).
 
 Control structures in Body: seq/1, par/1, pursue/1, try_in_order/1,
@@ -83,6 +86,16 @@ goal_plan(Goal, Plan) :-
     ;   existence_error(plan, Goal)
     ),
     plan(Goal, Slots),
+    plan_expansion(Goal, Slots, Plan).
+
+%!  plan_expansion(+Goal, +Slots, -Plan) is semidet.
+%
+%   The plan term of one plan clause of Goal: its heuristics run, its generators
+%   expanded, its prepare, subgoals and clean-up in sequence.
+%
+%   @throws plan_failure(Kind, Context) from a heuristic that found no value.
+
+plan_expansion(Goal, Slots, Plan) :-
     slot(Slots, heuristics, Heuristics),
     maplist(call_heuristic, Heuristics),
     slot(Slots, prepare, Prepare),
@@ -160,15 +173,27 @@ plan_slot(Name, Slot, Value) :-
     functor(Goal, Name, _),
     (   Slot == monitor
     ->  plan_monitors(Slots, Value)
+    ;   Slot == recover
+    ->  plan_recovers(Name, Slots, Value)
     ;   var(Slot)
     ->  (   member(Slot, [level, inputs, heuristics, prepare, subgoals, cleanup,
                           recover, description]),
             slot(Slots, Slot, Value)
         ;   Slot = monitor,
             plan_monitors(Slots, Value)
+        ;   Slot = recover,
+            plan_recovers(Name, Slots, Value)
         )
     ;   slot(Slots, Slot, Value)
     ).
+
+%   The recover slot: the failure kinds the plan declares and those its recovery rules
+%   (recovery.pl) answer, in standard order.
+plan_recovers(Name, Slots, Kinds) :-
+    slot(Slots, recover, Declared),
+    findall(K, recovery:recovery_rule(Name, K, _, _), Ruled),
+    append(Declared, Ruled, All),
+    sort(All, Kinds).
 
 plan_monitors(Slots, Monitors) :-
     slot(Slots, subgoals, Body),

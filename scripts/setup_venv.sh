@@ -2,7 +2,7 @@
 # Create .venv with the project's pinned Python dependencies and the project itself
 # (editable). janus-swi is compiled against the swipl recorded by setup_swipl.sh, which
 # must be first on PATH while pip builds it. .venv/.complete is written last and holds
-# a hash of pyproject.toml, so an interrupted or outdated setup is redone.
+# a hash of pyproject.toml and that swipl, so an interrupted or outdated setup is redone.
 set -euo pipefail
 
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -12,7 +12,8 @@ die() { echo "setup-venv: $*" >&2; exit 1; }
 
 [ -f "$root/.deps/swipl.path" ] || die "run scripts/setup_swipl.sh first (make setup does)"
 swipl=$(cat "$root/.deps/swipl.path")
-want=$(sha256sum "$root/pyproject.toml" | cut -d' ' -f1)
+# janus-swi is compiled against one swipl: a different one recorded later means a rebuild.
+want=$( (cat "$root/pyproject.toml"; echo "$swipl"; "$swipl" --version) | sha256sum | cut -d' ' -f1)
 if [ -f "$stamp" ] && [ "$(cat "$stamp")" = "$want" ] && [ -x "$venv/bin/python" ]; then
     exit 0
 fi
@@ -35,7 +36,6 @@ rm -f "$stamp"
 export PATH="$(dirname "$swipl"):$PATH"
 export SWI_HOME_DIR=$("$swipl" --dump-runtime-variables | sed -n 's/^PLBASE="\(.*\)";$/\1/p')
 "$venv/bin/python" -m pip install -q --upgrade pip >/dev/null || die "pip upgrade failed: is the package index reachable?"
-"$venv/bin/python" -m pip install -q --no-build-isolation setuptools wheel >/dev/null 2>&1 || true
 "$venv/bin/python" -m pip install -q -e "$root" || die "pip install failed (see above): is the package index reachable?"
 "$venv/bin/python" -c 'import janus_swi, pybullet, trimesh, fcl' || die "the venv's packages do not import"
 echo "$want" > "$stamp"

@@ -208,8 +208,9 @@ drop_trajectory(Entity, Hand, [X, Y, Z], [X, Y, ZA], [X, Y, ZP], Grasp) :-
 %!  two_hand_drop(+Entity, +Point, -LeftApproach, -RightApproach, -Left, -Right,
 %!                -Grasps) is det.
 %
-%   Putting a two-handed entity down at Point: both hands moved by the offset from the
-%   entity's pose to Point, approached from above.
+%   Putting a two-handed entity down at Point (on a surface): both hands moved by the
+%   offset that brings the entity's centre, which follows the hands, to half its height
+%   above Point; approached from above.
 %
 %   @throws plan_failure(hand_unavailable, Context) if a hand's position is unknown.
 
@@ -219,9 +220,9 @@ two_hand_drop(Entity, [X, Y, Z], LA, RA, L, R, Grasps) :-
     heuristics:hand_position(left, [LX0, LY0, LZ0]),
     heuristics:hand_position(right, [RX0, RY0, RZ0]),
     object_pose(Object, [OX, OY, OZ|_]),
-    grip_height(Object, side, GH),
+    object_height(Object, H),
     heuristics:robot_parameter(approach_height, AH),
-    DZ is Z + GH - (OZ + GH),
+    DZ is Z + H/2 - OZ,
     LX is LX0 - OX + X, LY is LY0 - OY + Y, LZ is LZ0 + DZ,
     RX is RX0 - OX + X, RY is RY0 - OY + Y, RZ is RZ0 + DZ,
     LZA is LZ + AH, RZA is RZ + AH,

@@ -11,7 +11,8 @@ test(picked_up_has_figure_4_slots, [nondet, true(Prepare == [enclosing_entity_op
     plan_slot(entity_picked_up, prepare, P),
     findall(N, (member(G, P), functor(G, N, _)), Prepare).
 
-test(picked_up_recovers_its_failures, [nondet, true(Kinds == [entity_lost, grip_failure])]) :-
+test(picked_up_recovers_its_failures, [nondet, true(Kinds == [entity_lost, grip_failure, location_unreachable,
+                                                                navigation_blocked])]) :-
     plan_slot(entity_picked_up, recover, Kinds).
 
 test(lift_monitors_entity_lost, [nondet, true(Kind == entity_lost)]) :-
