@@ -7,9 +7,10 @@
 :- use_module(library(aggregate), [aggregate_all/3]).
 :- use_module('../designators', [designator_description/2]).
 :- use_module('../semantic_map', [furniture/2, furniture_pose/2, furniture_size/2,
-                                  storage_place/2, container_region/4]).
+                                  storage_place/2, container_region/4, supporting_surface/3]).
 :- use_module('../articulations', [articulation_target/3]).
 :- use_module('../beliefs', [robot_base_pose/1]).
+:- use_module('../ontology', [subclass_of/2]).
 
 /** <module> Heuristics of searching: where to look, from where, and how to aim the camera
 
@@ -22,14 +23,16 @@ in module heuristics, which imports this module.
 %!  search_place(+Entity, -Place) is nondet.
 %
 %   The perceive strategy of the paper, after looking from where the robot is: the
-%   places where things of the designator's type are usually kept, then the others.
+%   places where things of the designator's type are usually kept, then the other
+%   places of the semantic map where things stand (surfaces, containers, drawers).
 
 search_place(Entity, Place) :-
     designator_description(Entity, some(entity, Props)),
     (   memberchk(type(Type), Props) -> true ; Type = thing ),
     findall(P, storage_place(Type, P), Kept),
-    findall(P, ( member(P, [table, worktop, cupboard, drawer, dishwasher]),
-                 furniture(P, _),
+    findall(P, ( furniture(P, FType),
+                 \+ subclass_of(FType, device),
+                 once(( supporting_surface(P, _, _) ; container_region(P, _, _, _) )),
                  \+ memberchk(P, Kept) ), Others),
     append(Kept, Others, Places),
     member(Place, Places).
