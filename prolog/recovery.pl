@@ -3,6 +3,7 @@
             recovery_rule/4             % ?GoalName, ?Kind, ?Budget, ?Recovery
           ]).
 :- use_module(library(error), [must_be/2]).
+:- use_module(library(apply), [maplist/3]).
 
 /** <module> Failure recovery: what the recover slot of a plan does with a failure
 
@@ -117,11 +118,9 @@ bind_goal_args(goal_arg(N), Goal, Arg) :- !,
 bind_goal_args(Term, Goal, Bound) :-
     compound(Term), !,
     Term =.. [F|Args],
-    bind_all_goal_args(Args, Goal, BoundArgs),
+    maplist(bound_arg(Goal), Args, BoundArgs),
     Bound =.. [F|BoundArgs].
 bind_goal_args(Term, _, Term).
 
-bind_all_goal_args([], _, []).
-bind_all_goal_args([A|As], Goal, [B|Bs]) :-
-    bind_goal_args(A, Goal, B),
-    bind_all_goal_args(As, Goal, Bs).
+bound_arg(Goal, Arg, Bound) :-
+    bind_goal_args(Arg, Goal, Bound).

@@ -112,7 +112,7 @@ circle_point(X, Y, Z, R, I, [PX, PY, Z]) :-
 holding_hand(Entity, Hand) :-
     (   entity_object_now(Entity, Object), hand_holding(Hand, Object)
     ->  true
-    ;   throw(plan_failure(entity_lost, _{entity: Entity}))
+    ;   heuristics:throw_failure(entity_lost, _{entity: Entity})
     ).
 
 %!  pouring_pose(+From, +To, +Hand, -Pose, -Above) is det.
