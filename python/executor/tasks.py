@@ -334,8 +334,10 @@ class WaitFor(Task):
 
 
 class Whenever(Task):
-    """Runs ``body`` each time ``condition`` becomes true (a pulse, not a level); never
-    ends by itself, so it lives inside a ``pursue``. A failing body fails the task."""
+    """Runs ``body`` when it starts with ``condition`` true, and then each time the
+    condition becomes true again (a pulse, not a level: a condition that stays true
+    runs the body once). Never ends by itself, so it lives inside a ``pursue``; a
+    failing body fails the task. ``loop`` is the structure for "again and again"."""
 
     kind = "whenever"
 

@@ -7,7 +7,7 @@ import pytest
 
 from executor.failures import Failure, PlanFailure
 from executor.fluents import CompositeFluent, Fluent, fl_not
-from executor.tasks import (Context, Decision, Monitor, Par, Pursue, Seq, Task, TaskStatus,
+from executor.tasks import (Context, Decision, Loop, Monitor, Par, Pursue, Seq, Task, TaskStatus,
                             TryInOrder, WaitFor, Whenever, WithFailureHandling)
 from executor.trace import Trace
 
@@ -219,3 +219,18 @@ def test_the_same_run_gives_the_same_trace():
         _, ctx = run(task)
         return ctx.trace.lines()
     assert once() == once()
+
+
+def test_whenever_runs_once_for_a_condition_that_stays_true():
+    task = Pursue([Whenever(Fluent("wet", True), {"name": "dry", "n": 1}), {"name": "work", "n": 10}])
+    status, _ = run(task)
+    assert status is TaskStatus.SUCCEEDED and Steps.runs["dry"] == 1
+
+
+def test_loop_runs_its_body_again_until_the_pursue_ends():
+    temperature = Fluent("temperature", 20.0)
+    boiling = CompositeFluent("boiling", lambda t: t >= 100.0, [temperature])
+    task = Pursue([WaitFor(boiling), Loop({"name": "stir", "n": 2})])
+    status, _ = run(task, on_tick=lambda t: temperature.set(20.0 + 8 * t))
+    assert status is TaskStatus.SUCCEEDED
+    assert Steps.runs["stir"] == 5
