@@ -60,6 +60,11 @@ robot_parameter(finger_velocity, 0.05).      % m/s
 robot_parameter(lift_height, 0.12).
 robot_parameter(lift_height_inside, 0.03).   % under a cupboard's board
 robot_parameter(lift_height_drawer, 0.15).   % over a drawer's front panel
+robot_parameter(two_hand_lift_height, 0.25). % a pot over what stands beside it
+robot_parameter(two_hand_stand_off, 0.34).
+robot_parameter(two_hand_lateral, -0.05).     % the base a little to the left of the middle
+robot_parameter(carry_speed, 0.5).           % m/s, with one hand or none
+robot_parameter(two_hand_carry_speed, 0.2).
 robot_parameter(approach_height, 0.10).
 robot_parameter(pose_tolerance, 0.05).
 robot_parameter(yaw_tolerance, 0.1).
@@ -98,6 +103,12 @@ hand_position(Hand, Position) :-
     ->  true
     ;   throw_failure(hand_unavailable, _{hand: Hand, reason: "hand position unknown"})
     ).
+
+%   carry_speed(+Hand, -Speed): how fast the base may drive with what Hand holds.
+carry_speed(both, V) :- !,
+    robot_parameter(two_hand_carry_speed, V).
+carry_speed(_, V) :-
+    robot_parameter(carry_speed, V).
 
 %   backed_off_pose(+Distance, -Pose): Distance straight back from the robot's pose.
 backed_off_pose(Distance, [X, Y, Yaw]) :-
@@ -158,9 +169,13 @@ entity_object(Entity, Object) :-
     ;   throw_failure(object_not_found, _{designator: Entity})
     ).
 
+%   entity_in_hand(+Entity, ?Hand): Hand (any, both, left or right) holds the entity.
 entity_in_hand(Entity, Hand) :-
     designator_reference(Entity, Object),
-    (   Hand == any -> hand_holding(_, Object) ; hand_holding(Hand, Object) ).
+    (   Hand == any -> once(hand_holding(_, Object))
+    ;   Hand == both -> hand_holding(left, Object), hand_holding(right, Object)
+    ;   hand_holding(Hand, Object)
+    ).
 
 entity_container(Entity, Container) :-
     entity_object(Entity, Object),
@@ -308,6 +323,8 @@ standing_pose_for_point([X, Y], Hand, [SX, SY, SYaw]) :-
     ),
     (   furniture(Furniture, table)
     ->  robot_parameter(table_stand_off, Off)
+    ;   Hand == both
+    ->  robot_parameter(two_hand_stand_off, Off)
     ;   robot_parameter(stand_off, Off)
     ),
     Normal = [NX, NY],
@@ -333,10 +350,12 @@ free_standing_pose([X, Y, _], [NX, NY], [FX, FY]) :-
     ;   FX = X, FY = Y
     ).
 
-shoulder_shift(both, _, 0.0, 0.0) :- !.
 shoulder_shift(Hand, Yaw, DX, DY) :-
     robot_parameter(shoulder_lateral, L0),
-    (   Hand == left -> L = L0 ; L is -L0 ),
+    (   Hand == left -> L = L0
+    ;   Hand == both -> robot_parameter(two_hand_lateral, L)
+    ;   L is -L0
+    ),
     DX is -sin(Yaw)*L,
     DY is cos(Yaw)*L.
 

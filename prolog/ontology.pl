@@ -142,6 +142,7 @@ has(cooking_pot, material, steel).
 has(cooking_pot, contain_liquid, true).
 has(cooking_pot, hands, both).
 has(cooking_pot, grasp_approaches, [side]).
+has(cooking_pot, handles, [[0.0, 0.145, 0.045], [0.0, -0.145, 0.045]]).  % from its centre
 has(colander, size, [0.24, 0.24, 0.10]).
 has(colander, mass, 0.4).
 has(colander, material, plastic).

@@ -9,6 +9,7 @@
             retreat_position/4,         % +Hand, +Entity, -Position, -Grasp
             release_opening/2           % +Entity, -Opening
           ]).
+:- use_module(library(apply), [maplist/3]).
 :- use_module('../designators', [designator_solution/2]).
 :- use_module('../beliefs', [object_pose/2, robot_base_pose/1]).
 :- use_module('../ontology', [object_property/3]).
@@ -55,10 +56,19 @@ grip_trajectory(Entity, Hand, Approach, Grip, Grasp) :-
 %!                -Grasps) is det.
 %
 %   The pre-grasp and grip points of both hands for an entity that needs two, and their
-%   side grasps as Left-Right.
+%   grasps as Left-Right: top grasps of its handles when its class has handles, else
+%   side grasps from the trajectory designator.
 %
 %   @throws plan_failure(location_unreachable, Context) if no trajectory reaches it.
 
+two_hand_grip(Entity, LeftApproach, RightApproach, LeftGrip, RightGrip, Grasps) :-
+    heuristics:entity_object(Entity, Object),
+    object_property(Object, handles, Handles), !,
+    handle_grips(Object, Handles, LeftGrip, RightGrip, Grasps),
+    heuristics:robot_parameter(approach_height, A),
+    above(LeftGrip, A, LeftApproach),
+    above(RightGrip, A, RightApproach),
+    record_grip(Object, both, Grasps, LeftGrip).
 two_hand_grip(Entity, LeftApproach, RightApproach, LeftGrip, RightGrip, Grasps) :-
     heuristics:entity_object(Entity, Object),
     (   designator_solution(some(trajectory, [collision_free, gripable_at(Object), reachable_with(both)]), T)
@@ -72,6 +82,27 @@ two_hand_grip(Entity, LeftApproach, RightApproach, LeftGrip, RightGrip, Grasps) 
         record_grip(Object, both, Grasps, LeftGrip)
     ;   heuristics:throw_failure(location_unreachable, _{entity: Object, hand: both})
     ).
+
+%   handle_grips(+Object, +Handles, -Left, -Right, -Grasps): top grasps of the two
+%   handles (points relative to the object's centre, in its frame), the fingers closing
+%   across each handle's bar; the left hand takes the handle on the robot's left.
+handle_grips(Object, [H1, H2], Left, Right, grasp(top, Yaw)-grasp(top, Yaw)) :-
+    object_pose(Object, [X, Y, Z, OYaw]),
+    maplist(handle_point([X, Y, Z, OYaw]), [H1, H2], [P1, P2]),
+    robot_base_pose([_, _, Heading]),
+    LX is -sin(Heading), LY is cos(Heading),
+    P1 = [X1, Y1|_], P2 = [X2, Y2|_],
+    (   (X1 - X2)*LX + (Y1 - Y2)*LY > 0 -> Left = P1, Right = P2 ; Left = P2, Right = P1 ),
+    Yaw0 is OYaw + pi/2,
+    Yaw is atan2(sin(Yaw0 - Heading), cos(Yaw0 - Heading)) + Heading.
+
+handle_point([X, Y, Z, Yaw], [U, V, W], [PX, PY, PZ]) :-
+    PX is X + cos(Yaw)*U - sin(Yaw)*V,
+    PY is Y + sin(Yaw)*U + cos(Yaw)*V,
+    PZ is Z + W.
+
+above([X, Y, Z], D, [X, Y, ZA]) :-
+    ZA is Z + D.
 
 %   The grasp is kept relative to the robot's heading, as the hand holds the entity
 %   in the robot's own frame while the base turns.
@@ -152,7 +183,7 @@ two_hand_lift(Entity, [LX, LY, LZ], [RX, RY, RZ], Grasps) :-
     held_grasp(Object, both, Grasps),
     heuristics:hand_position(left, [LX, LY, LZ0]),
     heuristics:hand_position(right, [RX, RY, RZ0]),
-    heuristics:robot_parameter(lift_height, H),
+    heuristics:robot_parameter(two_hand_lift_height, H),
     LZ is LZ0 + H, RZ is RZ0 + H.
 
 %!  retract_points(+Entity, +Hand, -Out, -Carry, -Grasp) is det.

@@ -82,9 +82,20 @@ plans:plan(hands_at_pose(Left, Right, Grasps),
           heuristics: [ two_grasps(Grasps, LeftGrasp, RightGrasp),
                         grasp_parts(LeftGrasp, LType, LYaw),
                         grasp_parts(RightGrasp, RType, RYaw) ],
+          subgoals: perform(arms_pose, _{left: _{position: Left, grasp: LType, yaw: LYaw, planned: @(true)},
+                                         right: _{position: Right, grasp: RType, yaw: RYaw, planned: @(true)}}),
+          description: "Move both end effectors together on planned paths."
+        }).
+
+plans:plan(hands_at_pose_straight(Left, Right, Grasps),
+    plan{ level: basic_goal,
+          inputs: [left-Left, right-Right, grasps-Grasps],
+          heuristics: [ two_grasps(Grasps, LeftGrasp, RightGrasp),
+                        grasp_parts(LeftGrasp, LType, LYaw),
+                        grasp_parts(RightGrasp, RType, RYaw) ],
           subgoals: perform(arms_pose, _{left: _{position: Left, grasp: LType, yaw: LYaw, planned: @(false)},
                                          right: _{position: Right, grasp: RType, yaw: RYaw, planned: @(false)}}),
-          description: "Move both end effectors together."
+          description: "Move both end effectors together in straight lines, keeping what they hold in shape."
         }).
 
 plans:plan(hand_gripping_with_end_vel(Hand, Velocity, EndVelocity),

@@ -84,9 +84,10 @@ plans:plan(entity_gripped(Entity, both),
                         two_hand_grip(Entity, LeftApproach, RightApproach, LeftGrip, RightGrip, Grasps),
                         closing_velocity(Entity, Velocity),
                         gripping_end_velocity(Entity, EndVelocity) ],
-          subgoals: seq([ par([ achieve(gripper_opened(left)), achieve(gripper_opened(right)) ]),
+          subgoals: seq([ par([ achieve(hand_opened_to(left, 0.08, Velocity)),
+                                achieve(hand_opened_to(right, 0.08, Velocity)) ]),
                           achieve(hands_at_pose(LeftApproach, RightApproach, Grasps)),
-                          achieve(hands_at_pose(LeftGrip, RightGrip, Grasps)),
+                          achieve(hands_at_pose_straight(LeftGrip, RightGrip, Grasps)),
                           par([ achieve(hand_gripping_with_end_vel(left, Velocity, EndVelocity)),
                                 achieve(hand_gripping_with_end_vel(right, Velocity, EndVelocity)) ]),
                           tell(belief_holding(both, Entity)) ]),
@@ -109,7 +110,7 @@ plans:plan(entity_lifted(Entity, both),
           inputs: [entity-Entity, hand-both],
           heuristics: [two_hand_lift(Entity, Left, Right, Grasps)],
           subgoals: monitor(not(touching(both)), entity_lost,
-                            achieve(hands_at_pose(Left, Right, Grasps))),
+                            achieve(hands_at_pose_straight(Left, Right, Grasps))),
           recover: [entity_lost],
           description: "Lift the entity with both hands."
         }).
@@ -123,6 +124,13 @@ plans:plan(entity_retracted(Entity, Hand),
                                   achieve(hand_at_pose(Hand, Carry, Grasp)) ])),
           recover: [entity_lost, location_unreachable],
           description: "Withdraw the lifted entity out of the furniture and hold it in the carry pose."
+        }).
+
+plans:plan(entity_retracted(_Entity, both),
+    plan{ level: basic_manipulation,
+          inputs: [entity-_, hand-both],
+          subgoals: seq([]),
+          description: "An entity held with both hands is carried where it was lifted to, above what stood beside it."
         }).
 
 plans:plan(entity_withdrawn_planned(Entity, Hand),
@@ -149,8 +157,8 @@ plans:plan(entity_dropped(Entity, both, Location),
     plan{ level: basic_manipulation,
           inputs: [entity-Entity, hand-both, location-Location],
           heuristics: [two_hand_drop(Entity, Location, LeftAbove, RightAbove, Left, Right, Grasps)],
-          subgoals: seq([ achieve(hands_at_pose(LeftAbove, RightAbove, Grasps)),
-                          achieve(hands_at_pose(Left, Right, Grasps)) ]),
+          subgoals: seq([ achieve(hands_at_pose_straight(LeftAbove, RightAbove, Grasps)),
+                          achieve(hands_at_pose_straight(Left, Right, Grasps)) ]),
           description: "Bring an entity held with both hands down onto the location."
         }).
 

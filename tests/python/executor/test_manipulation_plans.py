@@ -43,3 +43,17 @@ def test_a_device_already_on_is_not_switched_again(kb, sim):
     again = Executive(sim, kb, trace).run("device_switched(tap, on)", 1, time_limit=sim.time + 30)
     assert again.success and sim.processes.is_on("tap")
     assert [e.data["reason"] for e in trace.of_kind("skip")][:1] == ["goal holds"]
+
+
+def test_the_pot_is_carried_with_both_hands_onto_the_hot_plate(kb, sim):
+    import pybullet as p
+    goal = "entity_placed_at_location(some(entity,[type(cooking_pot)]),some(location,[on(hot_plate)]))"
+    result = Executive(sim, kb, Trace()).run(goal, 1, time_limit=200)
+    assert result.success, result.failure
+    sim.step(120)
+    (x, y, z), orientation = p.getBasePositionAndOrientation(sim.object_named("cooking_pot").body,
+                                                             physicsClientId=sim.client)
+    roll, pitch, _ = p.getEulerFromQuaternion(orientation)
+    assert abs(x - 2.7) < 0.08 and abs(y - 3.68) < 0.08 and abs(z - 0.92) < 0.02
+    assert abs(roll) < 0.05 and abs(pitch) < 0.05
+    assert sim.robot.state().idle == {"left": True, "right": True}
