@@ -93,6 +93,6 @@ plans:plan(content_poured(From, To),
 
 plans:holds(device_switched(Device, State)) :-
     heuristics:device_state(Device, State).
-plans:holds(container_filled(Container)) :-
-    atom(Container),
+plans:holds(container_filled(Container0)) :-
+    heuristics:designator_id(Container0, Container),
     heuristics:container_full(Container).

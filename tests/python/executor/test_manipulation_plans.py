@@ -57,3 +57,12 @@ def test_the_pot_is_carried_with_both_hands_onto_the_hot_plate(kb, sim):
     assert abs(x - 2.7) < 0.08 and abs(y - 3.68) < 0.08 and abs(z - 0.92) < 0.02
     assert abs(roll) < 0.05 and abs(pitch) < 0.05
     assert sim.robot.state().idle == {"left": True, "right": True}
+
+
+def test_the_pot_is_filled_with_tap_water(kb, sim):
+    goal = "container_filled(some(entity,[type(cooking_pot)]))"
+    result = Executive(sim, kb, Trace()).run(goal, 1, time_limit=300)
+    assert result.success, result.failure
+    pot = sim.object_named("cooking_pot")
+    assert pot.fill_level >= 0.6 and "water" in pot.content
+    assert not sim.processes.is_on("tap")
