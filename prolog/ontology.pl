@@ -146,7 +146,8 @@ has(cooking_pot, handles, [[0.0, 0.145, 0.045], [0.0, -0.145, 0.045]]).  % from 
 has(colander, size, [0.24, 0.24, 0.10]).
 has(colander, mass, 0.4).
 has(colander, material, plastic).
-has(colander, grasp_approaches, [side]).
+has(colander, grasp_approaches, [top]).
+has(colander, grasp, pinch).                 % its rim, from above: too wide to wrap
 has(wooden_spoon, size, [0.30, 0.04, 0.02]).
 has(wooden_spoon, mass, 0.06).
 has(wooden_spoon, material, wood).
