@@ -160,7 +160,8 @@ designator_id(Description, Id) :-
         assertz(designator_memo(Description, Id))
     ).
 
-designator_has_reference(Entity) :-
+designator_has_reference(Entity0) :-
+    designator_id(Entity0, Entity),
     designator_reference(Entity, _).
 
 entity_object(Entity, Object) :-

@@ -14,9 +14,10 @@ goals prepare the world (open the cupboard) and stabilise it afterwards (close i
 
 % The paper's perceive goal: use the designator's reference if it is still valid, else
 % look from here, then at the places where such things are usually kept.
-plans:plan(entity_perceived(Entity),
+plans:plan(entity_perceived(Entity0),
     plan{ level: higher_level,
-          inputs: [entity-Entity],
+          inputs: [entity-Entity0],
+          heuristics: [designator_id(Entity0, Entity)],
           subgoals: try_in_order([ perceive(Entity),
                                    try_each(search_place(Entity, Place),
                                             seq([ achieve(place_inspected(Place)),
