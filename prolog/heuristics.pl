@@ -138,8 +138,18 @@ one_hand(Hand) :-
 grasp_parts(grasp(Type, Yaw), Type, Yaw) :- !.
 grasp_parts(Type, Type, null).
 
-two_grasps(Left-Right, Left, Right) :- !.
-two_grasps(Grasp, Grasp, Grasp).
+%!  arm_targets(+Left, +Right, +Grasps, +Planned, -LeftTarget, -RightTarget) is det.
+%
+%   The arms_pose parameters of each arm: position, grasp type and yaw, and whether the
+%   path is planned (true) or straight (false). Grasps is one grasp or Left-Right.
+
+arm_targets(Left, Right, Grasps, Planned, LeftTarget, RightTarget) :-
+    (   Grasps = LeftGrasp-RightGrasp -> true ; LeftGrasp = Grasps, RightGrasp = Grasps ),
+    arm_target(Left, LeftGrasp, Planned, LeftTarget),
+    arm_target(Right, RightGrasp, Planned, RightTarget).
+
+arm_target(Position, Grasp, Planned, _{position: Position, grasp: Type, yaw: Yaw, planned: @(Planned)}) :-
+    grasp_parts(Grasp, Type, Yaw).
 
 % ---------------------------------------------------------------------------------------
 % Designators and entities

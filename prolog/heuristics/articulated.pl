@@ -141,12 +141,7 @@ articulation_path(Part, Target, Via, [X, Y, Z]) :-
 
 drawer_pull_pose(Drawer, _Hand, [X, Y, Yaw]) :-
     robot_base_pose([BX, BY, Yaw]),
-    articulation_opening(Drawer, Opening),
-    articulation_target(Drawer, open, Open),
-    handle_normal(Drawer, 0.0, [NX, NY]),
-    D is Open - Opening,
-    X is BX + NX*D,
-    Y is BY + NY*D.
+    pulled(Drawer, [BX, BY, 0.0], [X, Y, _]).
 
 %!  pulled(+Drawer, +Point, -Pulled) is det.
 %

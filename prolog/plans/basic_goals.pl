@@ -79,22 +79,16 @@ plans:plan(hand_following_path(Hand, Position, Grasp, Via, MaxVelocity),
 plans:plan(hands_at_pose(Left, Right, Grasps),
     plan{ level: basic_goal,
           inputs: [left-Left, right-Right, grasps-Grasps],
-          heuristics: [ two_grasps(Grasps, LeftGrasp, RightGrasp),
-                        grasp_parts(LeftGrasp, LType, LYaw),
-                        grasp_parts(RightGrasp, RType, RYaw) ],
-          subgoals: perform(arms_pose, _{left: _{position: Left, grasp: LType, yaw: LYaw, planned: @(true)},
-                                         right: _{position: Right, grasp: RType, yaw: RYaw, planned: @(true)}}),
+          heuristics: [arm_targets(Left, Right, Grasps, true, LeftTarget, RightTarget)],
+          subgoals: perform(arms_pose, _{left: LeftTarget, right: RightTarget}),
           description: "Move both end effectors together on planned paths."
         }).
 
 plans:plan(hands_at_pose_straight(Left, Right, Grasps),
     plan{ level: basic_goal,
           inputs: [left-Left, right-Right, grasps-Grasps],
-          heuristics: [ two_grasps(Grasps, LeftGrasp, RightGrasp),
-                        grasp_parts(LeftGrasp, LType, LYaw),
-                        grasp_parts(RightGrasp, RType, RYaw) ],
-          subgoals: perform(arms_pose, _{left: _{position: Left, grasp: LType, yaw: LYaw, planned: @(false)},
-                                         right: _{position: Right, grasp: RType, yaw: RYaw, planned: @(false)}}),
+          heuristics: [arm_targets(Left, Right, Grasps, false, LeftTarget, RightTarget)],
+          subgoals: perform(arms_pose, _{left: LeftTarget, right: RightTarget}),
           description: "Move both end effectors together in straight lines, keeping what they hold in shape."
         }).
 
