@@ -5,7 +5,8 @@
             articulation_working_pose/3,  % +Part, +Target, -[X, Y, Yaw]
             articulation_target/3,        % +Part, +Target, -Opening
             articulation_opening/2,       % +Part, -Opening
-            clear_of_open_doors/1         % +[X, Y, Yaw]
+            clear_of_open_doors/1,        % +[X, Y, Yaw]
+            clear_of_door_opened/2        % +[X, Y, Yaw], +Door
           ]).
 :- use_module(library(lists), [numlist/3]).
 :- use_module(library(apply), [maplist/3]).
@@ -29,6 +30,7 @@ handle_standoff(0.07).          % door thickness and handle posts
 handle_inset(0.06).             % handle from the door's free edge
 door_open_angle(1.4).
 drawer_open_distance(0.30).
+door_clearance(0.38).           % base radius, the idle arms' overhang and a margin
 path_step_angle(0.175).
 path_step_distance(0.05).
 
@@ -160,14 +162,28 @@ articulation_working_pose(Part, _Target, [X, Y, Yaw]) :-
 %
 %   A base at Pose keeps clear of every door believed open, as the door stands now.
 
-clear_of_open_doors([X, Y|_]) :-
-    forall(( door_geometry(Door, Container, _, HU, HV, _),
+clear_of_open_doors(Pose) :-
+    forall(( door_geometry(Door, _, _, _, _, _),
              part_state(Door, state, open) ),
-           ( furniture_world(Container, HU, HV, HX, HY),
-             articulation_opening(Door, Opening),
-             handle_position(Door, Opening, [EX, EY, _]),
-             segment_distance([X, Y], [HX, HY], [EX, EY], D),
-             D > 0.26 + 0.05 )).
+           ( articulation_opening(Door, Opening),
+             clear_of_door_at(Pose, Door, Opening) )).
+
+%!  clear_of_door_opened(+Pose, +Door) is semidet.
+%
+%   A base at Pose keeps clear of Door once it is opened (to the angle the opening plan
+%   turns it to), for a standing pose chosen before the door is opened.
+
+clear_of_door_opened(Pose, Door) :-
+    door_open_angle(Angle),
+    clear_of_door_at(Pose, Door, Angle).
+
+clear_of_door_at([X, Y|_], Door, Opening) :-
+    door_geometry(Door, Container, _, HU, HV, _),
+    furniture_world(Container, HU, HV, HX, HY),
+    handle_position(Door, Opening, [EX, EY, _]),
+    segment_distance([X, Y], [HX, HY], [EX, EY], D),
+    door_clearance(C),
+    D > C.
 
 segment_distance([PX, PY], [AX, AY], [BX, BY], D) :-
     DX is BX - AX, DY is BY - AY,

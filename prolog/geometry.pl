@@ -16,7 +16,9 @@ py_call/2 and answers `true`, `false`, or `unknown` when no oracle is connected 
 oracle lacks the method.  Nothing is guessed.
 
 Oracle methods (all return bool): `reachable(arm, x, y, z, grasp)`,
+`within_reach(arm, x, y, z, grasp)`,
 `reachable_from(arm, base_x, base_y, base_yaw, x, y, z, grasp)`,
+`within_reach_from(arm, base_x, base_y, base_yaw, x, y, z, grasp)`,
 `base_pose_free(x, y)`, `visible(x, y, z)` and, optionally,
 `collision_free(arm, points)` with points a list of [x, y, z].
 
@@ -62,7 +64,9 @@ geometry_connected :-
 %     - reachable(+Arm, +[X,Y,Z], +Grasp): from the robot's current base pose
 %     - within_reach(+Arm, +[X,Y,Z], +Grasp): the same, where the hand may touch
 %       what it is about to grip (a grip point)
-%     - reachable_from(+Arm, +[BX,BY,BYaw], +[X,Y,Z], +Grasp)
+%     - reachable_from(+Arm, +[BX,BY,BYaw], +[X,Y,Z], +Grasp): from another base pose
+%     - within_reach_from(+Arm, +[BX,BY,BYaw], +[X,Y,Z], +Grasp): a grip point from
+%       another base pose
 %     - base_pose_free(+X, +Y)
 %     - visible(+[X,Y,Z])
 %     - collision_free(+Arm, +Points): a list of [X,Y,Z] the hand passes through
@@ -95,6 +99,8 @@ query_call(within_reach(Arm, [X, Y, Z], Grasp), within_reach,
            within_reach(Arm, X, Y, Z, Grasp)).
 query_call(reachable_from(Arm, [BX, BY, BYaw], [X, Y, Z], Grasp), reachable_from,
            reachable_from(Arm, BX, BY, BYaw, X, Y, Z, Grasp)).
+query_call(within_reach_from(Arm, [BX, BY, BYaw], [X, Y, Z], Grasp), within_reach_from,
+           within_reach_from(Arm, BX, BY, BYaw, X, Y, Z, Grasp)).
 query_call(base_pose_free(X, Y), base_pose_free,
            base_pose_free(X, Y)).
 query_call(visible([X, Y, Z]), visible,

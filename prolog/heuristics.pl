@@ -4,6 +4,7 @@
 :- use_module(library(lists), [member/2]).
 :- use_module(designators).
 :- use_module(designators/entities, [entity_radius/2]).
+:- use_module(designators/trajectories, [pre_grasp_point/5]).
 :- use_module(beliefs).
 :- use_module(semantic_map).
 :- use_module(ontology).
@@ -49,8 +50,11 @@ robot_parameter(base_radius, 0.26).
 robot_parameter(shoulder_lateral, 0.22).
 robot_parameter(stand_off, 0.43).            % base centre to a furniture front, m
 robot_parameter(table_stand_off, 0.33).      % base centre to a table edge, m
+robot_parameter(nearer_step, 0.1).           % how much nearer to stand for a grip out of reach, m
+robot_parameter(shifted_pose_cost, 3.0).     % carrying: a metre of standing beside the entity costs as 3 m driven
 robot_parameter(handle_approach, 0.12).
 robot_parameter(drop_approach, 0.05).
+robot_parameter(drop_clearance, 0.012).     % a held thing let go this far above its support, m
 robot_parameter(percept_period, 0.5).        % the executive's perception cycle, s
 robot_parameter(view_distance, 0.98).        % base centre to the face of a place it looks at, m
 robot_parameter(table_view_distance, 0.5).
@@ -219,8 +223,9 @@ articulation_believed_at(Part, Position) :-
     part_state(Part, state, State),
     State == Position.
 
-%   grip_record(?Object, ?Hand, ?Grasp, ?HeightAboveCentre): how a hand holds Object,
-%   the grasp relative to the robot's heading (heuristics/grasping.pl).
+%   grip_record(?Object, ?Hand, ?Grasp, ?Offset): how a hand holds Object, the grasp
+%   relative to the robot's heading and Offset = offset(Ahead, Left, Above), where the
+%   object's centre is from the grip point, in the robot's frame (heuristics/grasping.pl).
 :- dynamic grip_record/4.
 
 %   closing_deferred(?Container): a container left open for a plan above to close
@@ -286,48 +291,97 @@ carry_hand(Entity, Location, Hand) :-
     ).
 
 hand_travel_cost(Entity, Location, Hand, Cost) :-
-    catch(( grip_standing_pose(Entity, Hand, [X1, Y1, Yaw1]),
-            clear_of_open_doors([X1, Y1, Yaw1]),
-            approach_reachable_from(Entity, Hand, [X1, Y1, Yaw1]),
+    catch(( reachable_grip_standing_pose(Entity, Hand, [X1, Y1, _], Shift),
             location_point(Location, Entity, Point),
             put_down_standing_pose(Point, Hand, [X2, Y2, _]) ), plan_failure(_, _), fail),
-    hypot(X1 - X2, Y1 - Y2, Cost).
+    robot_parameter(shifted_pose_cost, K),
+    Cost is sqrt((X1 - X2)**2 + (Y1 - Y2)**2) + K*Shift.
 
 % ---------------------------------------------------------------------------------------
 % Standing poses
 
-%   approach_reachable_from(+Entity, +Hand, +Pose): the geometry oracle does not say
-%   that the hand cannot reach the entity's pre-grasp point from Pose: in front of it
-%   along the heading of Pose for a side grasp, above it for a top grasp, as its class
-%   prefers (unknown without an oracle).
-approach_reachable_from(Entity, Hand, [BX, BY, Yaw]) :-
+%   grip_reachable_from(+Entity, +Hand, +Pose): the geometry oracle does not say that
+%   the hand cannot reach the entity's pre-grasp point or its grip point from Pose: the
+%   points of the trajectory designator for a robot facing along the heading of Pose,
+%   with the grasp its class prefers (for both hands, in front of or above the entity's
+%   centre); true without an oracle, and while the container that holds the entity is
+%   believed closed (the oracle sees its door in the way; the plan opens it first).
+grip_reachable_from(Entity, _Hand, _Pose) :-
+    entity_container(Entity, Container),
+    Container \== none,
+    \+ container_open_or_none(Container), !.
+grip_reachable_from(Entity, Hand, [BX, BY, Yaw]) :-
     entity_object(Entity, Object),
-    object_pose(Object, [X, Y, Z|_]),
-    robot_parameter(handle_approach, A),
     (   object_property(Object, grasp_approaches, [Grasp|_]) -> true ; Grasp = side ),
-    (   Grasp == top
-    ->  AX = X, AY = Y, AZ is Z + A
-    ;   AX is X - A*cos(Yaw), AY is Y - A*sin(Yaw), AZ = Z
+    Direction = [DX, DY], DX is cos(Yaw), DY is sin(Yaw),
+    (   Hand == both
+    ->  object_pose(Object, [X, Y, Z|_]),
+        robot_parameter(handle_approach, A),
+        (   Grasp == top
+        ->  Approach = [X, Y, AZ], AZ is Z + A
+        ;   Approach = [AX, AY, Z], AX is X - A*DX, AY is Y - A*DY
+        ),
+        Grip = none
+    ;   pre_grasp_point(Object, Grasp, Direction, Approach, Grip)
     ),
-    geometric_property(reachable_from(Hand, [BX, BY, Yaw], [AX, AY, AZ], Grasp), Answer),
-    Answer \== false.
+    geometric_property(reachable_from(Hand, [BX, BY, Yaw], Approach, Grasp), Answer),
+    Answer \== false,
+    (   Grip == none
+    ->  true
+    ;   geometric_property(within_reach_from(Hand, [BX, BY, Yaw], Grip, Grasp), GripAnswer),
+        GripAnswer \== false
+    ).
+
+%   reachable_grip_standing_pose(+Entity, +Hand, -Pose): the first standing pose, at the
+%   usual distance from the furniture or a step nearer (for a low grip from above), that
+%   is clear of open doors and from which the hand reaches the entity's grip points.
+%   Shift is how far the pose lies beside the one with the shoulder in line with the
+%   entity, where that one is blocked; the arm then reaches in at a slant.
+reachable_grip_standing_pose(Entity, Hand, Pose, Shift) :-
+    entity_object(Entity, Object),
+    object_pose(Object, [X, Y, _Z|_]),
+    robot_parameter(nearer_step, Step),
+    member(Nearer, [0.0, Step]),
+    standing_pose_for_point([X, Y], Hand, Nearer, Pose, Shift),
+    clear_of_open_doors(Pose),
+    clear_of_closed_container_door(Entity, Pose),
+    grip_reachable_from(Entity, Hand, Pose), !.
+
+%   The door of a closed container that holds the entity will be opened before the grip.
+clear_of_closed_container_door(Entity, Pose) :-
+    (   entity_container(Entity, Container),
+        Container \== none,
+        door_of(Door, Container),
+        \+ container_open_or_none(Container)
+    ->  clear_of_door_opened(Pose, Door)
+    ;   true
+    ).
 
 %!  grip_standing_pose(+Entity, +Hand, -Pose) is det.
 %
 %   Where to stand to grip the entity with Hand: in front of the furniture that holds
-%   it, facing it, with the hand's shoulder in line with the entity.
+%   it, facing it, with the hand's shoulder in line with the entity; a step nearer when
+%   the grip is out of reach from the usual distance.
 
 grip_standing_pose(Entity, Hand, Pose) :-
-    entity_object(Entity, Object),
-    object_pose(Object, [X, Y, _Z|_]),
-    standing_pose_for_point([X, Y], Hand, Pose).
+    (   reachable_grip_standing_pose(Entity, Hand, P, _)
+    ->  Pose = P
+    ;   entity_object(Entity, Object),
+        object_pose(Object, [X, Y, _Z|_]),
+        standing_pose_for_point([X, Y], Hand, Pose)
+    ).
 
 put_down_standing_pose([X, Y, _Z], Hand, Pose) :-
     standing_pose_for_point([X, Y], Hand, Pose).
 
-%   standing_pose_for_point(+Point, +Hand, -Pose): the furniture whose top or inside
-%   holds Point is worked at from its front (or, for a table, from its nearest edge).
-standing_pose_for_point([X, Y], Hand, [SX, SY, SYaw]) :-
+%   standing_pose_for_point(+Point, +Hand, +Nearer, -Pose, -Shift): the furniture whose
+%   top or inside holds Point is worked at from its front (or, for a table, from its
+%   nearest edge), Nearer metres closer than the usual stand-off; Shift is how far Pose
+%   had to move aside from the blocked pose with the shoulder in line with Point.
+standing_pose_for_point(Point, Hand, Pose) :-
+    standing_pose_for_point(Point, Hand, 0.0, Pose, _).
+
+standing_pose_for_point([X, Y], Hand, Nearer, [SX, SY, SYaw], Shift) :-
     (   furniture_at_point([X, Y], Furniture)
     ->  working_side(Furniture, [X, Y], Normal, FaceDistance)
     ;   throw_failure(location_unreachable, _{point: [X, Y]})
@@ -339,14 +393,15 @@ standing_pose_for_point([X, Y], Hand, [SX, SY, SYaw]) :-
     ;   robot_parameter(stand_off, Off)
     ),
     Normal = [NX, NY],
-    D is FaceDistance + Off,
+    D is FaceDistance + Off - Nearer,
     BX is X + NX*D,
     BY is Y + NY*D,
     SYaw is atan2(-NY, -NX),
     shoulder_shift(Hand, SYaw, DX, DY),
     SX0 is BX - DX,
     SY0 is BY - DY,
-    free_standing_pose([SX0, SY0, SYaw], [NX, NY], [SX, SY]).
+    free_standing_pose([SX0, SY0, SYaw], [NX, NY], [SX, SY]),
+    Shift is sqrt((SX - SX0)**2 + (SY - SY0)**2).
 
 %   free_standing_pose(+Pose, +Normal, -XY): Pose, or the nearest of a few poses beside
 %   it along the face or a little further back, whose footprint the geometry oracle

@@ -61,9 +61,9 @@ edge_margin(0.02).
 :- multifile cover_layout/3.
 cover_layout(plate, 0.0, 0.16).
 cover_layout(bowl, 0.0, 0.16).
-cover_layout(fork, -0.17, 0.16).
-cover_layout(knife, 0.17, 0.16).
-cover_layout(spoon, 0.22, 0.16).
+cover_layout(fork, -0.23, 0.16).         % beside the plate: clear of its rim by the fork's half length
+cover_layout(knife, 0.23, 0.16).
+cover_layout(spoon, 0.36, 0.16).
 cover_layout(cup, 0.17, 0.33).
 cover_layout(glass, 0.08, 0.33).
 

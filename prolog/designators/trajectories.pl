@@ -1,12 +1,13 @@
 :- module(trajectories,
           [ trajectory_solution/2,      % +Properties, -Trajectory
-            approach_direction/2        % +Object, -[DX, DY]
+            approach_direction/2,       % +Object, -[DX, DY]
+            pre_grasp_point/5           % +Object, +Grasp, +[DX, DY], -Approach, -Grip
           ]).
 :- use_module(library(error), [domain_error/2]).
 :- use_module(library(lists), [member/2, append/3]).
 :- use_module(library(apply), [maplist/3]).
 :- use_module('../ontology', [object_property/3]).
-:- use_module('../semantic_map', [furniture_pose/2]).
+:- use_module('../semantic_map', [furniture_pose/2, container_region/4]).
 :- use_module('../beliefs', [object_pose/2, object_location/2, robot_base_pose/1,
                              must_be_object/1]).
 :- use_module('../geometry', [geometric_property/2]).
@@ -45,6 +46,7 @@ lift_height(0.10).
 top_grip_clearance(0.015).      % the grasp frame above the top of a thing gripped from above
 top_grip_reach(0.035).          % and above its bottom, so that the finger tips stop short
                                 % of what it stands on
+hand_above_grasp(0.18).         % the wrist and forearm above the grasp frame of a top grasp
 
 %!  trajectory_solution(+Properties, -Trajectory) is nondet.
 %
@@ -98,9 +100,9 @@ grasps(Props, Object, Grasps) :-
     ).
 
 trajectory(Object, Hand, Grasp, Trajectory, Arms) :-
-    trajectory_points(Object, Hand, Grasp, Trajectory0, Arms),
-    object_pose(Object, [_, _, _, ObjectYaw]),
     approach_direction(Object, [DX, DY]),
+    trajectory_points(Object, Hand, Grasp, [DX, DY], Trajectory0, Arms),
+    object_pose(Object, [_, _, _, ObjectYaw]),
     (   object_property(Object, size, [SX, SY, _]) -> true ; SX = 0.08, SY = 0.08 ),
     grasp_yaw(Grasp, ObjectYaw, [DX, DY], SX, SY, Yaw),
     (   Hand == both
@@ -135,26 +137,39 @@ nearest_half_turn(Angle, Reference, Nearest) :-
     ;   Nearest is Reference + D + pi
     ).
 
-trajectory_points(Object, Hand, Grasp, Trajectory, Arms) :-
+%!  pre_grasp_point(+Object, +Grasp, +Direction, -Approach, -Grip) is det.
+%
+%   The pre-grasp and grip points of one hand gripping Object with Grasp (top or side)
+%   when the hand moves in along Direction: the `approach` and `grip` of the trajectory
+%   a robot facing along Direction would get (a wide thing pinched from above is
+%   gripped at its near rim).
+
+pre_grasp_point(Object, Grasp, Direction, Approach, Grip) :-
+    trajectory_points(Object, one, Grasp, Direction, Points, _),
+    get_dict(approach, Points, Approach),
+    get_dict(grip, Points, Grip).
+
+trajectory_points(Object, Hand, Grasp, [DX, DY], Trajectory, Arms) :-
     object_pose(Object, [X, Y, Z, _]),
     (   object_property(Object, size, [SX, SY, SZ])
     ->  true
     ;   SX = 0.08, SY = 0.08, SZ = 0.1
     ),
     Radius is max(SX, SY) / 2,
-    approach_direction(Object, [DX, DY]),
+    ceiling(Object, Z, SZ, Ceiling),
     (   Hand == both
     ->  LX is -DY, LY is DX,                 % left of the approach direction
-        arm_points(side_of([X, Y, Z], [LX, LY], Radius), Grasp, SZ, Left),
+        arm_points(side_of([X, Y, Z], [LX, LY], Radius), Grasp, SZ-Ceiling, Left),
         NLX is -LX, NLY is -LY,
-        arm_points(side_of([X, Y, Z], [NLX, NLY], Radius), Grasp, SZ, Right),
+        arm_points(side_of([X, Y, Z], [NLX, NLY], Radius), Grasp, SZ-Ceiling, Right),
         Arms = [left-Left, right-Right],
-        arm_points(centre([X, Y, Z], [DX, DY], Radius), Grasp, SZ, Top0),
+        arm_points(centre([X, Y, Z], [DX, DY], Radius), Grasp, SZ-Ceiling, Top0),
         prefixed(left, Left, LeftKeys),
         prefixed(right, Right, RightKeys),
         Top = Top0.put(LeftKeys).put(RightKeys)
     ;   object_property(Object, grasp, GraspType),
-        arm_points(one([X, Y, Z], [DX, DY], Radius, GraspType), Grasp, SZ, Top),
+        (   abs(SX - SY) < 0.02 -> Round = true ; Round = false ),
+        arm_points(one([X, Y, Z], [DX, DY], Radius, GraspType, Round), Grasp, SZ-Ceiling, Top),
         Arms = [Hand-Top]
     ),
     Trajectory = Top.put(_{object: Object, hand: Hand, grasp: Grasp}).
@@ -168,16 +183,28 @@ prefixed(Prefix, Points, Dict) :-
             Pairs),
     dict_pairs(Dict, _, Pairs).
 
-% arm_points(+Where, +Grasp, +Height, -Points)
-arm_points(one(C, D, Radius, GraspType), top, Height, Points) :-
+%   ceiling(+Object, +Z, +Height, -Ceiling): the height of the board above an object
+%   believed inside a container's level (a shelf's next board), else none.
+ceiling(Object, Z, Height, Ceiling) :-
+    (   object_location(Object, in(Container)),
+        Bottom is Z - Height/2,
+        container_region(Container, _, B, T),
+        Bottom >= B - 0.03, Bottom < T
+    ->  Ceiling = T
+    ;   Ceiling = none
+    ).
+
+% arm_points(+Where, +Grasp, +Height-Ceiling, -Points)
+arm_points(one(C, D, Radius, GraspType, Round), top, Height, Points) :-
     (   GraspType == pinch,
-        Radius > 0.05
-    ->  Rim is Radius - 0.02,                % pinch a wide flat thing at its near rim
+        Radius > 0.05,
+        Round == true
+    ->  Rim is Radius - 0.02,                % pinch a wide round thing at its near rim
         along(C, D, -Rim, C1)
     ;   C1 = C
     ),
     top_points(C1, Height, Points).
-arm_points(one(C, D, _, _), side, _, Points) :-
+arm_points(one(C, D, _, _, _), side, _, Points) :-
     side_points(C, D, Points).
 arm_points(centre(C, _, _), top, Height, Points) :-
     top_points(C, Height, Points).
@@ -191,7 +218,8 @@ arm_points(side_of(C, [LX, LY], Radius), side, _, Points) :-
     NLX is -LX, NLY is -LY,                  % approach from outside, moving inwards
     side_points(G, [NLX, NLY], Points).
 
-top_points([X, Y, Z], Height, _{via: [Far], approach: Near, grip: Grip, lift: Lift}) :-
+%   Under a board, the hand comes down from no higher than the board leaves room for.
+top_points([X, Y, Z], Height-Ceiling, _{via: [Far], approach: Near, grip: Grip, lift: Lift}) :-
     approach_far(F),
     approach_near(N),
     lift_height(L),
@@ -199,8 +227,13 @@ top_points([X, Y, Z], Height, _{via: [Far], approach: Near, grip: Grip, lift: Li
     top_grip_reach(Reach),
     GZ is max(Z + Height/2 + Clearance, Z - Height/2 + Reach),
     point([X, Y, GZ], Grip),
-    FZ is GZ + F, point([X, Y, FZ], Far),
     NZ is GZ + N, point([X, Y, NZ], Near),
+    (   number(Ceiling)
+    ->  hand_above_grasp(A),
+        FZ is max(NZ, min(GZ + F, Ceiling - A))
+    ;   FZ is GZ + F
+    ),
+    point([X, Y, FZ], Far),
     LZ is GZ + L, point([X, Y, LZ], Lift).
 
 side_points(C, D, _{via: [Far], approach: Near, grip: Grip, lift: Lift}) :-

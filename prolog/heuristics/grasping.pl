@@ -105,13 +105,26 @@ above([X, Y, Z], D, [X, Y, ZA]) :-
     ZA is Z + D.
 
 %   The grasp is kept relative to the robot's heading, as the hand holds the entity
-%   in the robot's own frame while the base turns.
-record_grip(Object, Hand, Grasp, [_, _, GZ]) :-
-    object_pose(Object, [_, _, OZ|_]),
-    DZ is GZ - OZ,
+%   in the robot's own frame while the base turns; so is the offset of the object's
+%   centre from the grip point (ahead of it for a wide thing pinched at its near rim).
+record_grip(Object, Hand, Grasp, [GX, GY, GZ]) :-
+    object_pose(Object, [OX, OY, OZ|_]),
+    (   robot_base_pose([_, _, Heading]) -> true ; Heading = 0.0 ),
+    DX is OX - GX, DY is OY - GY,
+    Ahead is cos(Heading)*DX + sin(Heading)*DY,
+    Left is -sin(Heading)*DX + cos(Heading)*DY,
+    Above is GZ - OZ,
     relative_grasp(Grasp, Relative),
     retractall(heuristics:grip_record(Object, _, _, _)),
-    assertz(heuristics:grip_record(Object, Hand, Relative, DZ)).
+    assertz(heuristics:grip_record(Object, Hand, Relative, offset(Ahead, Left, Above))).
+
+%   grip_offset(+Object, -Ahead, -Left, -Above): where the held object's centre is from
+%   the grip point, in the robot's frame (zero when the grip was not recorded).
+grip_offset(Object, Ahead, Left, Above) :-
+    (   heuristics:grip_record(Object, _, _, offset(Ahead, Left, Above))
+    ->  true
+    ;   Ahead = 0.0, Left = 0.0, Above = 0.0
+    ).
 
 relative_grasp(L-R, RL-RR) :- !,
     relative_grasp(L, RL),
@@ -143,7 +156,7 @@ held_grasp(Object, _Hand, Grasp) :-
 %   grip_height(+Object, +Grasp, -Height): the grip above the object's bottom.
 grip_height(Object, _Grasp, Height) :-
     object_height(Object, H),
-    (   heuristics:grip_record(Object, _, _, DZ) -> true ; DZ = 0.0 ),
+    grip_offset(Object, _, _, DZ),
     Height is H/2 + DZ.
 
 object_height(Object, H) :-
@@ -188,10 +201,11 @@ two_hand_lift(Entity, [LX, LY, LZ], [RX, RY, RZ], Grasps) :-
 
 %!  retract_points(+Entity, +Hand, -Out, -Carry, -Grasp) is det.
 %
-%   Withdrawing a lifted entity: straight back along the approach until the hand is out
-%   of the furniture it reached into, then to the carry pose beside the robot (0.3 m in
-%   front of the base, 0.25 m to the arm's side, at 0.95 m), which keeps it upright
-%   while the base drives.
+%   Withdrawing a lifted entity: straight back along the approach until the entity is
+%   out of the furniture it was taken from, then to the carry pose beside the robot,
+%   which keeps it upright while the base drives: the entity's centre 0.25 m to the
+%   arm's side and 0.3 m in front of the base, or nearer for a wide thing, so that it
+%   ends 0.34 m in front and clears what the robot stands at; the hand at 0.95 m.
 %
 %   @throws plan_failure(hand_unavailable, Context) if the hand's position is unknown.
 
@@ -201,14 +215,20 @@ retract_points(Entity, Hand, Out, [CX, CY, CZ], Grasp) :-
     heuristics:hand_position(Hand, [X, Y, Z]),
     (   heuristics:grasp_parts(Grasp, _, Yaw), number(Yaw) -> true ; robot_base_pose([_, _, Yaw]) ),
     depth_inside_furniture([X, Y], Depth),
-    Back is Depth + 0.13,
+    grip_offset(Object, Ahead0, Left, _),
+    Ahead is max(0.0, Ahead0),
+    Back is Depth + Ahead + 0.13,
     OX is X - Back*cos(Yaw),
     OY is Y - Back*sin(Yaw),
     Out = [OX, OY, Z],
     robot_base_pose([BX, BY, BYaw]),
-    (   Hand == left -> Side = 0.25 ; Side = -0.25 ),
-    CX is BX + 0.3*cos(BYaw) - Side*sin(BYaw),
-    CY is BY + 0.3*sin(BYaw) + Side*cos(BYaw),
+    (   Hand == left -> Side0 = 0.25 ; Side0 = -0.25 ),
+    heuristics:entity_radius(Object, Radius),
+    Centre is min(0.3, 0.34 - Radius),
+    Forward is max(0.1, Centre - Ahead),
+    Side is Side0 - Left,
+    CX is BX + Forward*cos(BYaw) - Side*sin(BYaw),
+    CY is BY + Forward*sin(BYaw) + Side*cos(BYaw),
     CZ = 0.95.
 
 depth_inside_furniture(XY, Depth) :-
@@ -225,15 +245,21 @@ depth_inside_furniture(XY, Depth) :-
 
 %!  drop_trajectory(+Entity, +Hand, +Point, -Approach, -Put, -Grasp) is det.
 %
-%   Putting the entity down at Point (its bottom): the hand at the grip height above
-%   Point, approached from the drop approach height above that, with the held grasp.
+%   Putting the entity down at Point (its bottom centre): the hand where the entity's
+%   centre comes over Point (offset as it holds the entity), at the grip height and the
+%   drop clearance above it, approached from the drop approach height above that, with the held grasp.
 
-drop_trajectory(Entity, Hand, [X, Y, Z], [X, Y, ZA], [X, Y, ZP], Grasp) :-
+drop_trajectory(Entity, Hand, [X, Y, Z], [HX, HY, ZA], [HX, HY, ZP], Grasp) :-
     heuristics:entity_object(Entity, Object),
     held_grasp(Object, Hand, Grasp),
     grip_height(Object, Grasp, GH),
+    grip_offset(Object, Ahead, Left, _),
+    (   robot_base_pose([_, _, Heading]) -> true ; Heading = 0.0 ),
+    HX is X - Ahead*cos(Heading) + Left*sin(Heading),
+    HY is Y - Ahead*sin(Heading) - Left*cos(Heading),
     heuristics:robot_parameter(drop_approach, AH),
-    ZP is Z + GH + 0.005,
+    heuristics:robot_parameter(drop_clearance, C),
+    ZP is Z + GH + C,
     ZA is ZP + AH.
 
 %!  two_hand_drop(+Entity, +Point, -LeftApproach, -RightApproach, -Left, -Right,

@@ -42,10 +42,9 @@ plans:plan(entity_picked_up(Entity, Requested),
     plan{ level: higher_level,
           inputs: [entity-Entity, hand-Requested],
           heuristics: [ entity_container(Entity, Container),
-                        chosen_hand(Entity, Requested, Hand),
-                        grip_standing_pose(Entity, Hand, Pose) ],
+                        chosen_hand(Entity, Requested, Hand) ],
           prepare: [enclosing_entity_opened(Entity, Container)],
-          subgoals: seq([ achieve(robot_at_pose_with_end_vel(Pose, 0.0)),
+          subgoals: seq([ achieve(robot_at_grip_pose(Entity, Hand)),
                           perceive(Entity),
                           achieve(entity_gripped(Entity, Hand)),
                           achieve(entity_lifted(Entity, Hand)),
@@ -53,6 +52,16 @@ plans:plan(entity_picked_up(Entity, Requested),
           cleanup: [container_tidied(Container)],
           recover: [entity_lost, grip_failure],
           description: "Search the entity described by the designator. If it is already gripped do nothing; otherwise grip and lift it at a suitable location."
+        }).
+
+% The standing pose is chosen once the container is open: a drawer pulled out moves
+% the place to stand.
+plans:plan(robot_at_grip_pose(Entity, Hand),
+    plan{ level: higher_level,
+          inputs: [entity-Entity, hand-Hand],
+          heuristics: [grip_standing_pose(Entity, Hand, Pose)],
+          subgoals: achieve(robot_at_pose_with_end_vel(Pose, 0.0)),
+          description: "Stand where the hand reaches the entity, arriving at rest."
         }).
 
 % Stabilising the world after taking something out: close the container when a hand

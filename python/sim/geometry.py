@@ -50,6 +50,16 @@ class GeometryOracle:
             robot.set_base(float(base_x), float(base_y), float(base_yaw), (0.0, 0.0, 0.0))
             return self.reachable(arm, x, y, z, grasp)
 
+    def within_reach_from(self, arm: str, base_x: float, base_y: float, base_yaw: float,
+                          x: float, y: float, z: float, grasp: str = "top") -> bool:
+        """Whether a grip point is within reach with the base at (base_x, base_y, base_yaw)."""
+        robot = self.sim.robot
+        if not self.base_pose_free(base_x, base_y):
+            return False
+        with self.sim.saved_state():
+            robot.set_base(float(base_x), float(base_y), float(base_yaw), (0.0, 0.0, 0.0))
+            return self.within_reach(arm, x, y, z, grasp)
+
     def base_pose_free(self, x: float, y: float) -> bool:
         """Whether the base footprint at (x, y) is clear of furniture and obstacles."""
         return self.sim.robot.floor_grid().free(float(x), float(y))

@@ -21,6 +21,7 @@ WHITE = (0.92, 0.92, 0.9, 1.0)
 STEEL = (0.7, 0.72, 0.75, 1.0)
 BOARD = 0.02
 TOP = 0.04
+BASIN_WALL = 0.01
 HANDLE_STANDOFF = 0.05
 
 
@@ -118,8 +119,11 @@ def _worktop(spec: FurnitureSpec, world: WorldSpec) -> list[Shape]:
         front, back = cx + hd / 2, cx - hd / 2
         shapes.append(box((d / 2 - front, hw, TOP), ((front + d / 2) / 2, cy, h - TOP / 2)))
         shapes.append(box((back + d / 2, hw, TOP), ((back - d / 2) / 2, cy, h - TOP / 2)))
-        shapes += [Shape(s.kind, s.dims, (s.position[0] + cx, s.position[1] + cy, s.position[2] + h - depth), s.yaw)
-                   for s in hollow_box((hd, hw, depth - TOP), 0.01)]
+        # The basin's floor lies below its depth, so that what stands in it stands at the
+        # depth the world file gives (the semantic map's bottom of the sink).
+        shapes += [Shape(s.kind, s.dims, (s.position[0] + cx, s.position[1] + cy, s.position[2] + h - depth - BASIN_WALL),
+                         s.yaw)
+                   for s in hollow_box((hd, hw, depth - TOP + BASIN_WALL), BASIN_WALL)]
     # The carcass below the top: full blocks between the cuts, and around each cut.
     spans = sorted([(-w / 2, -w / 2)] + [(c[0] - c[1] / 2, c[0] + c[1] / 2) for c in cuts] + [(w / 2, w / 2)])
     for (_, left), (right, _) in zip(spans, spans[1:]):

@@ -19,10 +19,16 @@ from .bodies import BoxRecord
 RESOLUTION = 0.05
 FOOTPRINT = 0.32  # base radius 0.26 and a 6 cm margin; lets the base pass the 0.7 m gap south of the table
 CLEARANCE = 0.42
+ARM_OVERHANG = 0.06  # the idle arms' fingers reach 0.37 m from the centre, ahead of the shoulders
 
 
-def box_rectangles(client: int, boxes: Iterable[BoxRecord], max_z: float = 1.6) -> list[tuple[np.ndarray, np.ndarray]]:
-    """Floor projections of boxes as (centre, axes*half) pairs: 2-vector, 2x2 matrix."""
+def box_rectangles(client: int, boxes: Iterable[BoxRecord], max_z: float = 1.6,
+                   swinging: frozenset[tuple[int, int]] = frozenset()) -> list[tuple[np.ndarray, np.ndarray]]:
+    """Floor projections of boxes as (centre, axes*half) pairs: 2-vector, 2x2 matrix.
+
+    The boxes of `swinging` links (body, link), the doors, grow by ARM_OVERHANG on every
+    side: an open door stands free at arm height, where the round footprint does not
+    cover the idle arms' fingers."""
     out = []
     cache: dict[tuple[int, int], tuple] = {}
     for rec in boxes:
@@ -49,7 +55,8 @@ def box_rectangles(client: int, boxes: Iterable[BoxRecord], max_z: float = 1.6) 
         flat = world[:, :2]
         u, v = flat @ axis, flat @ perp
         centre = axis * (u.max() + u.min()) / 2 + perp * (v.max() + v.min()) / 2
-        axes = np.stack([axis * (u.max() - u.min()) / 2, perp * (v.max() - v.min()) / 2])
+        grow = ARM_OVERHANG if key in swinging else 0.0
+        axes = np.stack([axis * ((u.max() - u.min()) / 2 + grow), perp * ((v.max() - v.min()) / 2 + grow)])
         out.append((centre, axes))
     return out
 

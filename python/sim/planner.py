@@ -56,7 +56,7 @@ def _extend(tree: _Tree, target: Config, valid: Callable[[Config], bool], step: 
 
 
 def rrt_connect(start: Sequence[float], goal: Sequence[float], lower: Sequence[float], upper: Sequence[float],
-                valid: Callable[[Config], bool], rng: np.random.Generator, max_iterations: int = 400,
+                valid: Callable[[Config], bool], rng: np.random.Generator, max_iterations: int = 1500,
                 step: float = 0.3, resolution: float = 0.025) -> list[Config] | None:
     """A collision-free joint path from start to goal, or None within max_iterations."""
     qs, qg = np.asarray(start, float), np.asarray(goal, float)

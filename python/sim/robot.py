@@ -184,7 +184,9 @@ class Robot:
     def floor_grid(self, extra: set[int] = frozenset()) -> FloorGrid:  # type: ignore[assignment]
         """The floor plan now: furniture at its current articulation, obstacles, extra bodies."""
         boxes = [b for b in self.sim.builder.boxes if b.body in self.static_bodies or b.body in self.sim.obstacles]
-        rects = box_rectangles(self.client, boxes)
+        doors = frozenset((part.body, part.joint) for part in self.sim.kitchen.parts.values()
+                          if part.kind == "revolute")
+        rects = box_rectangles(self.client, boxes, swinging=doors)
         for body in extra:
             if body not in self.static_bodies and body not in self.sim.obstacles:
                 lo, hi = p.getAABB(body, physicsClientId=self.client)
