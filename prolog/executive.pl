@@ -75,8 +75,19 @@ failure_dict(Kind, Goal, Context, _{op: fail, failure: _{kind: Kind, goal: G, pa
     goal_text(Goal, G),
     context_dict(Context, C).
 
-context_dict(Context, Context) :- is_dict(Context), !, true.
+%   A failure's context as Python takes it: numbers, atoms, strings and lists of them
+%   as they are, dicts value by value, any other term as its text.
+context_dict(Context, Dict) :-
+    is_dict(Context), !,
+    dict_pairs(Context, _, Pairs0),
+    findall(K-V, ( member(K-V0, Pairs0), context_value(V0, V) ), Pairs),
+    dict_pairs(Dict, _, Pairs).
 context_dict(Context, _{context: Text}) :- goal_text(Context, Text).
+
+context_value(V, V) :- ( number(V) ; atom(V) ; string(V) ), !.
+context_value(V, D) :- is_dict(V), !, context_dict(V, D).
+context_value(V, L) :- is_list(V), !, maplist(context_value, V, L).
+context_value(V, T) :- goal_text(V, T).
 
 %!  executive_holds(+GoalText) is semidet.
 %

@@ -65,6 +65,7 @@ robot_parameter(lift_height, 0.12).
 robot_parameter(lift_height_inside, 0.03).   % under a cupboard's board
 robot_parameter(lift_height_drawer, 0.15).   % over a drawer's front panel
 robot_parameter(two_hand_lift_height, 0.25). % a pot over what stands beside it
+robot_parameter(two_hand_carry_bottom, 1.05). % and its bottom over a colander on the worktop, m
 robot_parameter(two_hand_stand_off, 0.34).
 robot_parameter(two_hand_lateral, -0.05).     % the base a little to the left of the middle
 robot_parameter(carry_speed, 0.5).           % m/s, with one hand or none

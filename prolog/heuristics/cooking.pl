@@ -9,7 +9,7 @@
             content_boiling/1,          % +Container
             content_cooked/1,           % +Container
             stirring_tool/1,            % -Designator
-            stirring_circle/3,          % +Container, -Above, -Circle
+            stirring_circle/6,          % +Container, +Hand, -Pose, -Look, -Above, -Circle
             holding_hand/2,             % +Entity, -Hand
             pouring_pose/5              % +From, +To, +Hand, -Pose, -Above
           ]).
@@ -90,16 +90,24 @@ content_cooked(Container) :-
 stirring_tool(Tool) :-
     heuristics:designator_id(some(entity, [type(wooden_spoon)]), Tool).
 
-%!  stirring_circle(+Container, -Above, -Circle) is det.
+%!  stirring_circle(+Container, +Hand, -Pose, -Look, -Above, -Circle) is det.
 %
-%   A circle of points inside the container for the hand that holds the wooden spoon,
-%   and the point above the container to start from.
+%   Where to stand to stir the content of the container with Hand (a step nearer than
+%   usual: the hand works high above the worktop), the point the
+%   camera watches (the container's opening), a circle of points for the hand that
+%   holds the wooden spoon and the point above the container to start from. The
+%   spoon is held flat from above, so the circle is as low as keeps it clear of the
+%   container's rim.
 
-stirring_circle(Container, [X, Y, ZA], Circle) :-
+stirring_circle(Container, Hand, Pose, [X, Y, ZT], [X, Y, ZA], Circle) :-
     entity_object_now(Container, Object),
     object_pose(Object, [X, Y, Z|_]),
-    ZA is Z + 0.35,
-    ZS is Z + 0.25,
+    (   object_property(Object, size, [_, _, H]) -> true ; H = 0.14 ),
+    heuristics:robot_parameter(nearer_step, Nearer),
+    heuristics:standing_pose_for_point([X, Y], Hand, Nearer, Pose, _),
+    ZT is Z + H/2,
+    ZA is ZT + 0.14,
+    ZS is ZT + 0.08,
     numlist(0, 7, Is),
     maplist(circle_point(X, Y, ZS, 0.04), Is, Circle).
 

@@ -187,7 +187,9 @@ lift_position(Entity, Hand, [X, Y, Z], Grasp) :-
 
 %!  two_hand_lift(+Entity, -Left, -Right, -Grasps) is det.
 %
-%   Both hands straight up by the lift height, with the grasps they hold the entity with.
+%   Both hands straight up by the lift height, and at least so far that the entity's
+%   bottom clears what stands on a worktop (a pot lifted out of the sink), with the
+%   grasps they hold the entity with.
 %
 %   @throws plan_failure(hand_unavailable, Context) if a hand's position is unknown.
 
@@ -196,7 +198,11 @@ two_hand_lift(Entity, [LX, LY, LZ], [RX, RY, RZ], Grasps) :-
     held_grasp(Object, both, Grasps),
     heuristics:hand_position(left, [LX, LY, LZ0]),
     heuristics:hand_position(right, [RX, RY, RZ0]),
-    heuristics:robot_parameter(two_hand_lift_height, H),
+    heuristics:robot_parameter(two_hand_lift_height, H0),
+    heuristics:robot_parameter(two_hand_carry_bottom, Bottom),
+    object_pose(Object, [_, _, OZ|_]),
+    object_height(Object, OH),
+    H is max(H0, Bottom - (OZ - OH/2)),
     LZ is LZ0 + H, RZ is RZ0 + H.
 
 %!  retract_points(+Entity, +Hand, -Out, -Carry, -Grasp) is det.

@@ -25,18 +25,20 @@ plans:plan(cover_placed(Person, Type),
           description: "Put an entity of a kind at a person's cover on the table."
         }).
 
-% The paper's second activity (its Figure 7): the colander into the sink, the pot filled
-% with tap water and put on the hot plate, the water brought to the boil while stirring,
-% the pasta poured in and cooked, the water and pasta poured into the colander.
+% The paper's second activity (its Figure 7): the pot filled with tap water and put on
+% the hot plate, the colander into the sink while the water heats (the paper puts it
+% there first; here it would stand where the pot is filled), the water brought to the
+% boil while stirring, the pasta poured in and cooked, the water and pasta poured into
+% the colander.
 plans:plan(boil_pasta,
     plan{ level: activity,
           heuristics: [ designator_id(some(entity, [type(cooking_pot)]), Pot),
                         designator_id(some(entity, [type(colander)]), Colander),
                         designator_id(some(entity, [type(pasta_package)]), Pasta) ],
-          subgoals: seq([ achieve(entity_placed_at_location(Colander, some(location, [in(sink)]))),
-                          achieve(container_filled(Pot)),
+          subgoals: seq([ achieve(container_filled(Pot)),
                           achieve(entity_placed_at_location(Pot, some(location, [on(hot_plate)]))),
                           achieve(device_switched(hot_plate, on)),
+                          achieve(entity_placed_at_location(Colander, some(location, [in(sink)]))),
                           achieve(content_stirred(Pot, content_boiling(Pot))),
                           achieve(content_transfilled(Pasta, Pot)),
                           achieve(entity_placed_at_location(Pasta, some(location, [on(worktop)]))),

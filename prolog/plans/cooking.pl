@@ -59,11 +59,14 @@ plans:plan(content_stirred_with(Container, Tool, Condition),
     plan{ level: higher_level,
           inputs: [container-Container, tool-Tool, until-Condition],
           heuristics: [ holding_hand(Tool, Hand),
-                        stirring_circle(Container, Above, Circle) ],
-          subgoals: seq([ achieve(hand_at_pose(Hand, Above, top)),
+                        stirring_circle(Container, Hand, Pose, Look, Above, Circle) ],
+          subgoals: seq([ achieve(robot_at_pose(Pose)),
+                          achieve(camera_looking_at(Look)),
+                          achieve(hand_at_pose(Hand, Above, top)),
                           pursue([ wait_for(believed(Condition)),
-                                   loop(achieve(hand_at_pose_via(Hand, Above, top, Circle))) ]) ]),
-          description: "Stir with the tool in hand, round and round, until the condition holds."
+                                   loop(achieve(hand_at_pose_via(Hand, Above, top, Circle))) ]),
+                          achieve(hand_at_pose(Hand, Above, top)) ]),
+          description: "Stand at the container, watch it, and stir with the tool in hand, round and round, until the condition holds."
         }).
 
 plans:plan(content_transfilled(From0, To0),

@@ -20,7 +20,7 @@ test(lift_monitors_entity_lost, [nondet, true(Kind == entity_lost)]) :-
 
 test(subgoals_of_pick_up, true(Subs == [container_tidied, enclosing_entity_opened, entity_gripped,
                                         entity_lifted, entity_retracted, perceive,
-                                        robot_at_pose_with_end_vel])) :-
+                                        robot_at_grip_pose])) :-
     findall(S, subgoal_of(entity_picked_up, S), Subs).
 
 test(set_the_table_hierarchy_is_deep, true(Depth >= 7)) :-

@@ -66,3 +66,34 @@ def test_the_pot_is_filled_with_tap_water(kb, sim):
     pot = sim.object_named("cooking_pot")
     assert pot.fill_level >= 0.6 and "water" in pot.content
     assert not sim.processes.is_on("tap")
+
+
+def _pose(sim, name):
+    import pybullet as p
+    (x, y, z), orientation = p.getBasePositionAndOrientation(sim.object_named(name).body, physicsClientId=sim.client)
+    roll, pitch, _ = p.getEulerFromQuaternion(orientation)
+    return x, y, z, roll, pitch
+
+
+def test_the_colander_is_gripped_at_its_rim_and_put_into_the_sink(kb, sim):
+    goal = "entity_placed_at_location(some(entity,[type(colander)]),some(location,[in(sink)]))"
+    result = Executive(sim, kb, Trace()).run(goal, 1, time_limit=200)
+    assert result.success, result.failure
+    sim.step(120)
+    x, y, z, roll, pitch = _pose(sim, "colander")
+    # the sink's basin: [1.2, 1.6] x [3.43, 3.93], its floor at 0.75
+    assert 1.2 < x < 1.6 and 3.43 < y < 3.93 and abs(z - 0.75) < 0.02
+    assert abs(roll) < 0.1 and abs(pitch) < 0.1
+    assert sim.robot.state().idle == {"left": True, "right": True}
+
+
+def test_a_plate_is_taken_from_under_the_cupboards_board_and_put_on_the_table(kb, sim):
+    goal = "entity_placed_at_location(some(entity,[type(plate)]),some(location,[on(table)]))"
+    result = Executive(sim, kb, Trace()).run(goal, 1, time_limit=300)
+    assert result.success, result.failure
+    sim.step(120)
+    on_table = [name for name in ("plate_white", "plate_green")
+                if abs(_pose(sim, name)[2] - 0.74) < 0.02 and abs(_pose(sim, name)[3]) < 0.1]
+    assert len(on_table) == 1
+    assert sim.part_position("cupboard_door") < 0.1
+
