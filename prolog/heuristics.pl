@@ -296,7 +296,8 @@ hand_travel_cost(Entity, Location, Hand, Cost) :-
             location_point(Location, Entity, Point),
             put_down_standing_pose(Point, Hand, [X2, Y2, _]) ), plan_failure(_, _), fail),
     robot_parameter(shifted_pose_cost, K),
-    Cost is sqrt((X1 - X2)**2 + (Y1 - Y2)**2) + K*Shift.
+    hypot(X1 - X2, Y1 - Y2, Travel),
+    Cost is Travel + K*Shift.
 
 % ---------------------------------------------------------------------------------------
 % Standing poses
@@ -333,7 +334,7 @@ grip_reachable_from(Entity, Hand, [BX, BY, Yaw]) :-
         GripAnswer \== false
     ).
 
-%   reachable_grip_standing_pose(+Entity, +Hand, -Pose): the first standing pose, at the
+%   reachable_grip_standing_pose(+Entity, +Hand, -Pose, -Shift): the first standing pose, at the
 %   usual distance from the furniture or a step nearer (for a low grip from above), that
 %   is clear of open doors and from which the hand reaches the entity's grip points.
 %   Shift is how far the pose lies beside the one with the shoulder in line with the
@@ -402,7 +403,7 @@ standing_pose_for_point([X, Y], Hand, Nearer, [SX, SY, SYaw], Shift) :-
     SX0 is BX - DX,
     SY0 is BY - DY,
     free_standing_pose([SX0, SY0, SYaw], [NX, NY], [SX, SY]),
-    Shift is sqrt((SX - SX0)**2 + (SY - SY0)**2).
+    hypot(SX - SX0, SY - SY0, Shift).
 
 %   free_standing_pose(+Pose, +Normal, -XY): Pose, or the nearest of a few poses beside
 %   it along the face or a little further back, whose footprint the geometry oracle
