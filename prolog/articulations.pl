@@ -30,7 +30,8 @@ handle_standoff(0.07).          % door thickness and handle posts
 handle_inset(0.06).             % handle from the door's free edge
 door_open_angle(1.4).
 drawer_open_distance(0.30).
-door_clearance(0.38).           % base radius, the idle arms' overhang and a margin
+door_clearance(0.38).           % the simulator's footprint with the idle arms' overhang
+                                % (FOOTPRINT + ARM_OVERHANG, python/sim/navigation.py)
 path_step_angle(0.175).
 path_step_distance(0.05).
 

@@ -374,7 +374,8 @@ designator_bind(Id0, Object) :-
 %
 %   NewId is a new designator with Id's properties and MoreProperties, equated with Id:
 %   from now on Id resolves through NewId.  A reference of Id is kept if its object
-%   satisfies the new properties.
+%   satisfies the new properties.  When Id (as it resolves now) has every one of
+%   MoreProperties already, NewId is that designator and nothing is made.
 %
 %   @error existence_error(designator, Id); type_error(list, MoreProperties);
 %          as designator_check/1 for the new properties.
@@ -383,6 +384,14 @@ designator_extend(Id0, More, NewId) :-
     designator_current(Id0, Id),
     must_be(list, More),
     desig_(Id, some(Kind, Props)),
+    findall(P, ( member(P, More), \+ memberchk(P, Props) ), Added),
+    (   Added == []
+    ->  NewId = Id
+    ;   extended(Id, Kind, Props, Added, NewId)
+    ).
+:- det(designator_extend/3).
+
+extended(Id, Kind, Props, More, NewId) :-
     append(Props, More, NewProps),
     designator_create(some(Kind, NewProps), NewId),
     assertz(successor_(Id, NewId)),
@@ -392,7 +401,6 @@ designator_extend(Id0, More, NewId) :-
     ->  assertz(ref_(NewId, Object, Time))
     ;   true
     ).
-:- det(designator_extend/3).
 
 %!  designator_reference(+Id, -Object) is semidet.
 %

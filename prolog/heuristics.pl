@@ -305,34 +305,28 @@ hand_travel_cost(Entity, Location, Hand, Cost) :-
 %   grip_reachable_from(+Entity, +Hand, +Pose): the geometry oracle does not say that
 %   the hand cannot reach the entity's pre-grasp point or its grip point from Pose: the
 %   points of the trajectory designator for a robot facing along the heading of Pose,
-%   with the grasp its class prefers (for both hands, in front of or above the entity's
-%   centre); true without an oracle, and while the container that holds the entity is
-%   believed closed (the oracle sees its door in the way; the plan opens it first).
+%   with the grasp its class prefers. True without an oracle; for both hands (the
+%   oracle answers for one arm; the two-hand grip is checked when the plan takes it);
+%   and while the container that holds the entity is believed closed (the oracle sees
+%   its door in the way; the plan opens it first).
+grip_reachable_from(_Entity, both, _Pose) :- !.
 grip_reachable_from(Entity, _Hand, _Pose) :-
-    entity_container(Entity, Container),
-    Container \== none,
-    \+ container_open_or_none(Container), !.
+    closed_container(Entity, _), !.
 grip_reachable_from(Entity, Hand, [BX, BY, Yaw]) :-
     entity_object(Entity, Object),
     (   object_property(Object, grasp_approaches, [Grasp|_]) -> true ; Grasp = side ),
-    Direction = [DX, DY], DX is cos(Yaw), DY is sin(Yaw),
-    (   Hand == both
-    ->  object_pose(Object, [X, Y, Z|_]),
-        robot_parameter(handle_approach, A),
-        (   Grasp == top
-        ->  Approach = [X, Y, AZ], AZ is Z + A
-        ;   Approach = [AX, AY, Z], AX is X - A*DX, AY is Y - A*DY
-        ),
-        Grip = none
-    ;   pre_grasp_point(Object, Grasp, Direction, Approach, Grip)
-    ),
+    DX is cos(Yaw), DY is sin(Yaw),
+    pre_grasp_point(Object, Grasp, [DX, DY], Approach, Grip),
     geometric_property(reachable_from(Hand, [BX, BY, Yaw], Approach, Grasp), Answer),
     Answer \== false,
-    (   Grip == none
-    ->  true
-    ;   geometric_property(within_reach_from(Hand, [BX, BY, Yaw], Grip, Grasp), GripAnswer),
-        GripAnswer \== false
-    ).
+    geometric_property(within_reach_from(Hand, [BX, BY, Yaw], Grip, Grasp), GripAnswer),
+    GripAnswer \== false.
+
+%   closed_container(+Entity, -Container): Entity is in Container, believed closed.
+closed_container(Entity, Container) :-
+    entity_container(Entity, Container),
+    Container \== none,
+    \+ container_open_or_none(Container).
 
 %   reachable_grip_standing_pose(+Entity, +Hand, -Pose, -Shift): the first standing pose, at the
 %   usual distance from the furniture or a step nearer (for a low grip from above), that
@@ -351,10 +345,8 @@ reachable_grip_standing_pose(Entity, Hand, Pose, Shift) :-
 
 %   The door of a closed container that holds the entity will be opened before the grip.
 clear_of_closed_container_door(Entity, Pose) :-
-    (   entity_container(Entity, Container),
-        Container \== none,
-        door_of(Door, Container),
-        \+ container_open_or_none(Container)
+    (   closed_container(Entity, Container),
+        door_of(Door, Container)
     ->  clear_of_door_opened(Pose, Door)
     ;   true
     ).

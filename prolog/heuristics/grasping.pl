@@ -11,6 +11,7 @@
           ]).
 :- use_module(library(apply), [maplist/3]).
 :- use_module('../designators', [designator_solution/2]).
+:- use_module('../designators/entities', [entity_radius/2]).
 :- use_module('../beliefs', [object_pose/2, robot_base_pose/1]).
 :- use_module('../ontology', [object_property/3]).
 :- use_module('../semantic_map', [furniture/2, furniture_size/2]).
@@ -229,7 +230,7 @@ retract_points(Entity, Hand, Out, [CX, CY, CZ], Grasp) :-
     Out = [OX, OY, Z],
     robot_base_pose([BX, BY, BYaw]),
     (   Hand == left -> Side0 = 0.25 ; Side0 = -0.25 ),
-    heuristics:entity_radius(Object, Radius),
+    entity_radius(Object, Radius),
     Centre is min(0.3, 0.34 - Radius),
     Forward is max(0.1, Centre - Ahead),
     Side is Side0 - Left,

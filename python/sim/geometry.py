@@ -5,6 +5,7 @@ help. Every question that moves the robot does so inside a saved-and-restored st
 """
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import TYPE_CHECKING
 
 from .arm import grasp_orientation
@@ -21,44 +22,39 @@ class GeometryOracle:
 
     def reachable(self, arm: str, x: float, y: float, z: float, grasp: str = "top") -> bool:
         """Whether the arm can put its grasp frame at (x, y, z) from the current base pose."""
-        robot = self.sim.robot
-        if arm not in ("left", "right") or grasp not in ("top", "side"):
-            return False
-        yaw = robot.base_pose().yaw
-        with self.sim.saved_state():
-            q = robot.kinematics.solve(arm, [x, y, z], grasp_orientation(grasp, yaw), collision_free=True)
-        return q is not None
+        return self._solvable(arm, (x, y, z), grasp, collision_free=True)
 
     def within_reach(self, arm: str, x: float, y: float, z: float, grasp: str = "top") -> bool:
         """Whether the arm can put its grasp frame at (x, y, z) from the current base pose
         if the hand may touch what is there (a grip point: the hand closes on it)."""
+        return self._solvable(arm, (x, y, z), grasp, collision_free=False)
+
+    def reachable_from(self, arm: str, base_x: float, base_y: float, base_yaw: float,
+                       x: float, y: float, z: float, grasp: str = "top") -> bool:
+        """Whether the target is reachable with the base at (base_x, base_y, base_yaw)."""
+        return self._from_base((base_x, base_y, base_yaw), lambda: self.reachable(arm, x, y, z, grasp))
+
+    def within_reach_from(self, arm: str, base_x: float, base_y: float, base_yaw: float,
+                          x: float, y: float, z: float, grasp: str = "top") -> bool:
+        """Whether a grip point is within reach with the base at (base_x, base_y, base_yaw)."""
+        return self._from_base((base_x, base_y, base_yaw), lambda: self.within_reach(arm, x, y, z, grasp))
+
+    def _solvable(self, arm: str, point: tuple[float, float, float], grasp: str, collision_free: bool) -> bool:
         robot = self.sim.robot
         if arm not in ("left", "right") or grasp not in ("top", "side"):
             return False
         yaw = robot.base_pose().yaw
         with self.sim.saved_state():
-            q = robot.kinematics.solve(arm, [x, y, z], grasp_orientation(grasp, yaw), collision_free=False)
+            q = robot.kinematics.solve(arm, list(point), grasp_orientation(grasp, yaw), collision_free=collision_free)
         return q is not None
 
-    def reachable_from(self, arm: str, base_x: float, base_y: float, base_yaw: float,
-                       x: float, y: float, z: float, grasp: str = "top") -> bool:
-        """Whether the target is reachable with the base at (base_x, base_y, base_yaw)."""
-        robot = self.sim.robot
-        if not self.base_pose_free(base_x, base_y):
+    def _from_base(self, base: tuple[float, float, float], question: Callable[[], bool]) -> bool:
+        """A question asked with the base teleported to `base` (False where it cannot stand)."""
+        if not self.base_pose_free(base[0], base[1]):
             return False
         with self.sim.saved_state():
-            robot.set_base(float(base_x), float(base_y), float(base_yaw), (0.0, 0.0, 0.0))
-            return self.reachable(arm, x, y, z, grasp)
-
-    def within_reach_from(self, arm: str, base_x: float, base_y: float, base_yaw: float,
-                          x: float, y: float, z: float, grasp: str = "top") -> bool:
-        """Whether a grip point is within reach with the base at (base_x, base_y, base_yaw)."""
-        robot = self.sim.robot
-        if not self.base_pose_free(base_x, base_y):
-            return False
-        with self.sim.saved_state():
-            robot.set_base(float(base_x), float(base_y), float(base_yaw), (0.0, 0.0, 0.0))
-            return self.within_reach(arm, x, y, z, grasp)
+            self.sim.robot.set_base(float(base[0]), float(base[1]), float(base[2]), (0.0, 0.0, 0.0))
+            return question()
 
     def base_pose_free(self, x: float, y: float) -> bool:
         """Whether the base footprint at (x, y) is clear of furniture and obstacles."""

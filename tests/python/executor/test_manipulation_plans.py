@@ -1,6 +1,7 @@
 """Manipulation plans of the library, run by the executive in the real simulator."""
 from __future__ import annotations
 
+import pybullet as p
 import pytest
 
 from executor.bridge import KnowledgeBase
@@ -20,6 +21,13 @@ def sim():
     world = Sim(seed=1, faults=FaultProfile.none())
     yield world
     world.close()
+
+
+def _pose(sim, name):
+    """Ground truth of an object's pose, for checking a result (x, y, z, roll, pitch)."""
+    (x, y, z), orientation = p.getBasePositionAndOrientation(sim.object_named(name).body, physicsClientId=sim.client)
+    roll, pitch, _ = p.getEulerFromQuaternion(orientation)
+    return x, y, z, roll, pitch
 
 
 def test_switching_the_hot_plate_on_and_off(kb, sim):
@@ -46,14 +54,11 @@ def test_a_device_already_on_is_not_switched_again(kb, sim):
 
 
 def test_the_pot_is_carried_with_both_hands_onto_the_hot_plate(kb, sim):
-    import pybullet as p
     goal = "entity_placed_at_location(some(entity,[type(cooking_pot)]),some(location,[on(hot_plate)]))"
     result = Executive(sim, kb, Trace()).run(goal, 1, time_limit=200)
     assert result.success, result.failure
     sim.step(120)
-    (x, y, z), orientation = p.getBasePositionAndOrientation(sim.object_named("cooking_pot").body,
-                                                             physicsClientId=sim.client)
-    roll, pitch, _ = p.getEulerFromQuaternion(orientation)
+    x, y, z, roll, pitch = _pose(sim, "cooking_pot")
     assert abs(x - 2.7) < 0.08 and abs(y - 3.68) < 0.08 and abs(z - 0.92) < 0.02
     assert abs(roll) < 0.05 and abs(pitch) < 0.05
     assert sim.robot.state().idle == {"left": True, "right": True}
@@ -66,13 +71,6 @@ def test_the_pot_is_filled_with_tap_water(kb, sim):
     pot = sim.object_named("cooking_pot")
     assert pot.fill_level >= 0.6 and "water" in pot.content
     assert not sim.processes.is_on("tap")
-
-
-def _pose(sim, name):
-    import pybullet as p
-    (x, y, z), orientation = p.getBasePositionAndOrientation(sim.object_named(name).body, physicsClientId=sim.client)
-    roll, pitch, _ = p.getEulerFromQuaternion(orientation)
-    return x, y, z, roll, pitch
 
 
 def test_the_colander_is_gripped_at_its_rim_and_put_into_the_sink(kb, sim):
@@ -92,8 +90,8 @@ def test_a_plate_is_taken_from_under_the_cupboards_board_and_put_on_the_table(kb
     result = Executive(sim, kb, Trace()).run(goal, 1, time_limit=300)
     assert result.success, result.failure
     sim.step(120)
-    on_table = [name for name in ("plate_white", "plate_green")
-                if abs(_pose(sim, name)[2] - 0.74) < 0.02 and abs(_pose(sim, name)[3]) < 0.1]
+    poses = {name: _pose(sim, name) for name in ("plate_white", "plate_green")}
+    on_table = [name for name, (_, _, z, roll, _) in poses.items() if abs(z - 0.74) < 0.02 and abs(roll) < 0.1]
     assert len(on_table) == 1
     assert sim.part_position("cupboard_door") < 0.1
 
