@@ -1,7 +1,7 @@
 """Executor overhead: wall time of a run over the time spent in stepSimulation for the
 same steps, and the per-tick reasoning time of the executive (beliefs, fluents, one step
-of the task tree; without the simulated sensors and the robot interface's own motion
-planning), measured in one run of the cupboard path with no faults injected.
+of the task tree; without the simulated sensors, the robot interface's own motion
+planning and the geometric oracle's kinematics, which are reported apart), measured in one run of the cupboard path with no faults injected.
 
 Targets (issue: plan executive): overhead at most 1.15; per-tick reasoning p99 at most
 100 µs; slowest tick at most 5 times the median. Prints figures; asserts nothing.
@@ -37,7 +37,8 @@ def main() -> None:
           f"{result.ticks} control ticks, wall {result.wall_time_s:.2f} s")
     print(f"executor overhead (wall / stepSimulation): {result.wall_time_s / result.step_time_s:.2f} "
           f"(target <= 1.15); of the wall time: stepSimulation {result.step_time_s:.2f} s, "
-          f"the robot interface's motion planning {planning:.2f} s")
+          f"the robot interface's motion planning {planning:.2f} s, "
+          f"the geometric oracle's kinematics {sim.oracle_seconds:.2f} s")
     print(f"per-tick reasoning: median {p50 * 1e6:.0f} us, p99 {p99 * 1e6:.0f} us (target <= 100 us), "
           f"max {ticks[-1] * 1e6:.0f} us = {ticks[-1] / p50:.0f} x median (target <= 5)")
 

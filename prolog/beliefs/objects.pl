@@ -147,8 +147,11 @@ object_update(Object, Type, [X, Y, Z, Yaw], Time, Props) :-
     set_properties(Object, Props),
     ancestors(Type, Classes),
     forall(member(C, Classes),
-           ( once(retract(class_member_(C, Object))),
-             asserta(class_member_(C, Object))
+           (   once(class_member_(C, Object0)),
+               Object0 == Object
+           ->  true                         % the most recent of its class already
+           ;   once(retract(class_member_(C, Object))),
+               asserta(class_member_(C, Object))
            )),
     point_cell(X0, Y0, Key0),
     point_cell(X, Y, Key),
@@ -166,8 +169,11 @@ object_update(Object, Type, [X, Y, Z, Yaw], Time, Props) :-
 
 set_properties(Object, Pairs) :-
     forall(member(Key-Value, Pairs),
-           ( retractall(belief_property_(Object, Key, _)),
-             assertz(belief_property_(Object, Key, Value))
+           (   belief_property_(Object, Key, Old),
+               Old == Value
+           ->  true
+           ;   retractall(belief_property_(Object, Key, _)),
+               assertz(belief_property_(Object, Key, Value))
            )).
 
 set_place(Object, Point) :-

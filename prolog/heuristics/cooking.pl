@@ -56,10 +56,11 @@ under_tap_location(_Container, some(location, [in(sink), near(Spout)])) :-
 
 fill_timeout(_Container, 90.0).
 
-%   entity_object_now(+Entity, -Object): the object the designator refers to, or, when
-%   its reference has lapsed (the entity was moved), the best match among the beliefs.
+%   entity_object_now(+Entity, -Object): the object the designator (an id or a
+%   description) refers to, or, when its reference has lapsed (the entity was moved),
+%   the best match among the beliefs.
 entity_object_now(Entity, Object) :-
-    (   designator_reference(Entity, O) -> Object = O
+    (   atom(Entity), designator_reference(Entity, O) -> Object = O
     ;   designator_solution(Entity, O) -> Object = O
     ;   atom(Entity), Object = Entity
     ).

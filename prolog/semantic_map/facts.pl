@@ -36,22 +36,23 @@ seats with the pose of each seat's cover, and the persons of the household.
     H = 0.92.
 */
 
-:- dynamic
-    map_file/1,
-    room_size_/1,
-    furniture_/2,
-    furniture_pose_/2,
-    furniture_size_/2,
-    part_of_/2,
-    articulation_/3,
-    hinge_/2,
-    surface_/3,
-    region_/4,
-    storage_/2,
-    seat_/3,
-    person_/1,
-    person_seat_/2,
-    person_preference_/3.
+% Incremental, so that the tables derived from the map (map_places) follow a reload.
+:- dynamic([ map_file/1,
+             room_size_/1,
+             furniture_/2,
+             furniture_pose_/2,
+             furniture_size_/2,
+             part_of_/2,
+             articulation_/3,
+             hinge_/2,
+             surface_/3,
+             region_/4,
+             storage_/2,
+             seat_/3,
+             person_/1,
+             person_seat_/2,
+             person_preference_/3
+           ], [incremental(true)]).
 
 :- multifile ontology:individual_type/2.
 ontology:individual_type(Name, Type) :-

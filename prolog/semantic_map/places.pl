@@ -6,7 +6,6 @@
           ]).
 :- use_module(library(error), [must_be/2, existence_error/2]).
 :- use_module(library(lists), [member/2]).
-:- use_module(library(pairs), [pairs_values/2]).
 :- use_module('../ontology', [subclass_of/2]).
 :- use_module(frames, [rotate/5]).
 :- use_module(facts, [room_size/1, furniture/2, furniture_pose/2, furniture_size/2,
@@ -75,18 +74,28 @@ place_at([X, Y, Z], Place) :-
     ).
 
 inside_container(X, Y, Z, Container) :-
-    container_order(Container),
-    container_region(Container, _, Bottom, Top),
+    container_regions(Regions),
+    member(region(Container, Bottom, Top, Ext), Regions),
     Z >= Bottom - 0.03,
     Z < Top,
     furniture_local(Container, X, Y, U, V),
     furniture_size(Container, [D, W, _]),
-    extension(Container, Ext),
     U >= -D/2, U =< D/2 + Ext,
     abs(V) =< W/2,
     !.
 
-% Parts before the furniture they belong to, so the drawer wins over the worktop.
+% Each level of each container, parts before the furniture they belong to (so that the
+% drawer wins over the worktop), with how far the container pulls out.  Tabled: a
+% percept asks for the place of its point, and the map changes only when reloaded.
+:- table container_regions/1 as incremental.
+container_regions(Regions) :-
+    findall(region(Container, Bottom, Top, Ext),
+            ( container_order(Container),
+              container_region(Container, _, Bottom, Top),
+              extension(Container, Ext)
+            ),
+            Regions).
+
 container_order(Container) :-
     distinct(Container, container_region(Container, _, _, _)),
     part_of(Container, _).
@@ -101,11 +110,8 @@ extension(Container, Ext) :-
     ).
 
 on_surface(X, Y, Z, Surface) :-
-    findall(H-S, supporting_surface(S, H, _), Pairs),
-    sort(1, @>=, Pairs, ByHeight),
-    pairs_values(ByHeight, Surfaces),
-    member(Surface, Surfaces),
-    supporting_surface(Surface, H, _),
+    surfaces_by_height(ByHeight),
+    member(H-Surface, ByHeight),
     Z >= H - 0.03,
     Z =< H + 0.35,
     furniture_local(Surface, X, Y, U, V),
@@ -113,6 +119,12 @@ on_surface(X, Y, Z, Surface) :-
     abs(U) =< D/2,
     abs(V) =< W/2,
     !.
+
+% Height-Surface pairs, highest first (the hot plate before the worktop it stands on).
+:- table surfaces_by_height/1 as incremental.
+surfaces_by_height(ByHeight) :-
+    findall(H-S, supporting_surface(S, H, _), Pairs),
+    sort(1, @>=, Pairs, ByHeight).
 
 %!  standing_pose(+Target, -Pose) is nondet.
 %

@@ -6,7 +6,7 @@ Query strings are constants; values travel in the inputs dict. Prolog exceptions
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Any, Iterator
+from typing import Any, Callable, Iterator
 
 from .swipl_home import PROJECT_ROOT, ensure_swi_home
 
@@ -14,7 +14,6 @@ ensure_swi_home()
 import janus_swi as janus  # noqa: E402  (must follow ensure_swi_home)
 
 KB_FILE = PROJECT_ROOT / "prolog" / "kb.pl"
-
 
 
 class KBError(Exception):
@@ -39,6 +38,10 @@ class KnowledgeBase:
     _loaded: set[Path] = set()
 
     def __init__(self, files: tuple[Path, ...] = (KB_FILE,)) -> None:
+        # Called before each query (not within one): a caller that holds news the
+        # knowledge base has not heard yet sends it here, so that every query sees it.
+        self.before_query: Callable[[], None] | None = None
+        self._syncing = False
         for file in files:
             if file not in KnowledgeBase._loaded:
                 try:
@@ -49,6 +52,7 @@ class KnowledgeBase:
 
     def once(self, query: str, inputs: dict[str, Any] | None = None) -> dict[str, Any] | None:
         """First solution of ``query`` as a dict of its variables, or None if it fails."""
+        self._sync()
         try:
             answer = janus.query_once(query, dict(inputs or {}))
         except janus.PrologError as error:
@@ -62,6 +66,7 @@ class KnowledgeBase:
                   limit: int | None = None) -> list[dict[str, Any]]:
         """All (or the first ``limit``) solutions of ``query``."""
         found: list[dict[str, Any]] = []
+        self._sync()
         try:
             for answer in self._iterate(query, inputs):
                 found.append(answer)
@@ -70,6 +75,15 @@ class KnowledgeBase:
         except janus.PrologError as error:
             raise _kb_error(error) from None
         return found
+
+    def _sync(self) -> None:
+        if self.before_query is None or self._syncing:
+            return
+        self._syncing = True
+        try:
+            self.before_query()
+        finally:
+            self._syncing = False
 
     def _iterate(self, query: str, inputs: dict[str, Any] | None) -> Iterator[dict[str, Any]]:
         solutions = janus.query(query, dict(inputs or {}))

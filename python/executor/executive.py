@@ -2,7 +2,9 @@
 
 Each control tick reads the robot's state into the fluents and the beliefs, feeds the
 camera's percepts to the beliefs every ``percept_period`` seconds, steps the task tree
-once, then steps the physics. Nothing here reads the simulator's ground truth: the plans
+once, then steps the physics. The robot's state reaches the beliefs when the knowledge
+base is next asked anything: what changed since it was last told is sent before the
+query, so that every query sees this tick's state and a tick without one costs no call. Nothing here reads the simulator's ground truth: the plans
 see the robot's own state and what it perceived.
 """
 from __future__ import annotations
@@ -66,10 +68,12 @@ class Executive:
         self.odometer = {"base": 0.0, "turn": 0.0, "left": 0.0, "right": 0.0}
         self._next_percept = 0.0
         self._last_state: dict[str, Any] = {}
+        self._untold: dict[str, Any] = {}   # robot state the beliefs have not heard yet
         self._sensing = 0.0
         # Per control tick: the executive's own reasoning (beliefs, fluents, the task
-        # tree), without the simulated sensors it reads and the robot interface's own
-        # motion planning when it starts a basic goal, when a run measures ticks.
+        # tree), without the simulated sensors it reads, the robot interface's own
+        # motion planning when it starts a basic goal, and the kinematics of the geometric
+        # oracle's answers (both measured apart), when a run measures ticks.
         self.tick_seconds: list[float] = []
 
     def perceive_now(self) -> None:
@@ -90,9 +94,18 @@ class Executive:
         self.fluents.update_from_state(state)
         current = robot_state_dict(state)
         self._advance_odometer(current)
-        changed = {k: v for k, v in current.items() if self._last_state.get(k) != v}
+        self._untold.update((k, v) for k, v in current.items() if self._last_state.get(k) != v)
         self._last_state = current
-        self.kb.once(Q_ROBOT_STATE, {"S": changed})
+
+    def _tell_robot_state(self) -> None:
+        """Send the robot state that changed since the beliefs last heard of it."""
+        if self._untold:
+            untold, self._untold = self._untold, {}
+            self.kb.once(Q_ROBOT_STATE, {"S": untold})
+
+    def _robot_seconds(self) -> float:
+        """Wall time so far in the robot's sensors, motion planning and kinematics."""
+        return self._sensing + self.interpreter.robot_start_seconds + self.sim.oracle_seconds
 
     def _advance_odometer(self, current: dict[str, Any]) -> None:
         last = self._last_state
@@ -110,6 +123,7 @@ class Executive:
         speaks of this run only, even when the simulator or the trace served others."""
         self.kb.once(Q_RESET)
         self._last_state = {}
+        self._untold = {}
         self.odometer.update({k: 0.0 for k in self.odometer})
         self.interpreter.failures_reported = 0
         self.tick_seconds.clear()
@@ -122,12 +136,13 @@ class Executive:
         wall0 = wallclock.perf_counter()
         step0 = self.sim.step_seconds
         ticks = 0
+        self.kb.before_query = self._tell_robot_state
         try:
             self._update_robot_state()
             self.perceive_now()
             while True:
                 t0 = wallclock.perf_counter() if measure_ticks else 0.0
-                robot0 = self._sensing + self.interpreter.robot_start_seconds
+                robot0 = self._robot_seconds()
                 ctx.time = self.sim.time
                 ctx.tick = ticks
                 self._update_robot_state()
@@ -135,7 +150,7 @@ class Executive:
                     self.perceive_now()
                 status = root.tick(ctx)
                 if measure_ticks:
-                    robot = self._sensing + self.interpreter.robot_start_seconds - robot0
+                    robot = self._robot_seconds() - robot0
                     self.tick_seconds.append(wallclock.perf_counter() - t0 - robot)
                 if status.ended:
                     break
@@ -145,6 +160,8 @@ class Executive:
                 self.sim.step(self.steps_per_tick)
                 ticks += 1
         finally:
+            self.kb.before_query = None
+            self._tell_robot_state()
             self.kb.once(Q_DISCONNECT)
         wall = wallclock.perf_counter() - wall0
         success = root.status is TaskStatus.SUCCEEDED

@@ -11,7 +11,6 @@ from __future__ import annotations
 import math
 from typing import TYPE_CHECKING, Any
 
-import numpy as np
 import pybullet as p
 
 from .goals import GoalError
@@ -135,14 +134,14 @@ class BaseNavigate(BaseController):
         self.speed = min(self.speed + ACCELERATION * dt, want)
         step = min(self.speed * dt, remaining)
         nx, ny = x, y
-        heading = np.zeros(2)
+        heading = (0.0, 0.0)
         while step > 1e-9 and len(self.path) > 1:
-            target = np.array(self.path[1])
-            delta = target - np.array((nx, ny))
-            dist = float(np.linalg.norm(delta))
-            heading = delta / max(dist, 1e-9)
+            tx, ty = float(self.path[1][0]), float(self.path[1][1])
+            dx, dy = tx - nx, ty - ny
+            dist = math.hypot(dx, dy)
+            heading = (dx / max(dist, 1e-9), dy / max(dist, 1e-9))
             if dist <= step:
-                nx, ny = float(target[0]), float(target[1])
+                nx, ny = tx, ty
                 step -= dist
                 self.path.pop(0)
             else:

@@ -5,13 +5,34 @@ help. Every question that moves the robot does so inside a saved-and-restored st
 """
 from __future__ import annotations
 
+import functools
+import time
 from collections.abc import Callable
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any, TypeVar
 
 from .arm import grasp_orientation
 
 if TYPE_CHECKING:
     from .sim import Sim
+
+Question = TypeVar("Question", bound=Callable[..., Any])
+
+
+def _timed(question: Question) -> Question:
+    """Count the wall time of an outermost question in the simulator's `oracle_seconds`
+    (the executive measures its own reasoning without the oracle's kinematics)."""
+    @functools.wraps(question)
+    def ask(self: GeometryOracle, *args: Any) -> Any:
+        if self._asking:
+            return question(self, *args)
+        self._asking = True
+        t0 = time.perf_counter()
+        try:
+            return question(self, *args)
+        finally:
+            self._asking = False
+            self.sim.oracle_seconds += time.perf_counter() - t0
+    return ask  # type: ignore[return-value]
 
 
 class GeometryOracle:
@@ -19,21 +40,26 @@ class GeometryOracle:
 
     def __init__(self, sim: Sim) -> None:
         self.sim = sim
+        self._asking = False
 
+    @_timed
     def reachable(self, arm: str, x: float, y: float, z: float, grasp: str = "top") -> bool:
         """Whether the arm can put its grasp frame at (x, y, z) from the current base pose."""
         return self._solvable(arm, (x, y, z), grasp, collision_free=True)
 
+    @_timed
     def within_reach(self, arm: str, x: float, y: float, z: float, grasp: str = "top") -> bool:
         """Whether the arm can put its grasp frame at (x, y, z) from the current base pose
         if the hand may touch what is there (a grip point: the hand closes on it)."""
         return self._solvable(arm, (x, y, z), grasp, collision_free=False)
 
+    @_timed
     def reachable_from(self, arm: str, base_x: float, base_y: float, base_yaw: float,
                        x: float, y: float, z: float, grasp: str = "top") -> bool:
         """Whether the target is reachable with the base at (base_x, base_y, base_yaw)."""
         return self._from_base((base_x, base_y, base_yaw), lambda: self.reachable(arm, x, y, z, grasp))
 
+    @_timed
     def within_reach_from(self, arm: str, base_x: float, base_y: float, base_yaw: float,
                           x: float, y: float, z: float, grasp: str = "top") -> bool:
         """Whether a grip point is within reach with the base at (base_x, base_y, base_yaw)."""
@@ -56,14 +82,17 @@ class GeometryOracle:
             self.sim.robot.set_base(float(base[0]), float(base[1]), float(base[2]), (0.0, 0.0, 0.0))
             return question()
 
+    @_timed
     def base_pose_free(self, x: float, y: float) -> bool:
         """Whether the base footprint at (x, y) is clear of furniture and obstacles."""
         return self.sim.robot.floor_grid().free(float(x), float(y))
 
+    @_timed
     def visible(self, x: float, y: float, z: float) -> bool:
         """Whether the camera, as it points now, sees the point unobstructed."""
         return self.sim.camera.visible_point((float(x), float(y), float(z)))
 
+    @_timed
     def handle_position(self, part: str) -> list[float]:
         """Where the handle of a door or drawer is now (for planning a grasp of it)."""
         return [float(v) for v in self.sim.handle_position(part)]

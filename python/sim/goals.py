@@ -71,7 +71,8 @@ class GoalHandle:
             self.status, self.ended, self.failure = GoalStatus.FAILED, time, failure
 
     def cancel(self) -> None:
-        """Stop the goal where it is; at the next tick it ends as succeeded with result cancelled=True."""
+        """Stop the goal where it is; at the next tick (or when a new goal claims its
+        channel first) it ends as succeeded with result cancelled=True."""
         self.cancelled = True
 
     def __repr__(self) -> str:

@@ -72,22 +72,27 @@ class FloorGrid:
         gx, gy = np.meshgrid(xs, ys, indexing="ij")
         self.size = size
         self.rectangles = rectangles
+        # The boxes stacked once, so that a clearance question is one array expression.
+        if rectangles:
+            axes = np.array([a for _, a in rectangles], float)            # (R, 2, 2)
+            self._centres = np.array([c for c, _ in rectangles], float)   # (R, 2)
+            self._half = np.linalg.norm(axes, axis=2)                     # (R, 2)
+            self._units = axes / np.maximum(self._half[..., None], 1e-9)  # (R, 2, 2)
         self.clearance = self.exact(np.stack([gx, gy], axis=-1))
 
     def exact(self, points: np.ndarray) -> np.ndarray:
         """Distance from points (..., 2) to the nearest box or room wall (negative inside a box)."""
+        points = np.asarray(points, float)
         gx, gy = points[..., 0], points[..., 1]
         clearance = np.minimum(np.minimum(gx, self.size[0] - gx), np.minimum(gy, self.size[1] - gy))
-        for centre, axes in self.rectangles:
-            half = np.linalg.norm(axes, axis=1)
-            unit = axes / np.maximum(half[:, None], 1e-9)
-            rel = points - centre
-            u = np.abs(rel @ unit[0]) - half[0]
-            v = np.abs(rel @ unit[1]) - half[1]
-            outside = np.hypot(np.maximum(u, 0), np.maximum(v, 0))
-            inside = np.minimum(np.maximum(u, v), 0)
-            clearance = np.minimum(clearance, outside + inside)
-        return clearance
+        if not self.rectangles:
+            return clearance
+        rel = points[..., None, :] - self._centres                         # (..., R, 2)
+        u = np.abs(np.sum(rel * self._units[:, 0], axis=-1)) - self._half[:, 0]
+        v = np.abs(np.sum(rel * self._units[:, 1], axis=-1)) - self._half[:, 1]
+        outside = np.hypot(np.maximum(u, 0), np.maximum(v, 0))
+        inside = np.minimum(np.maximum(u, v), 0)
+        return np.minimum(clearance, np.min(outside + inside, axis=-1))
 
     def cell(self, x: float, y: float) -> tuple[int, int]:
         """The cell that contains a floor point (clamped to the grid)."""
@@ -103,11 +108,9 @@ class FloorGrid:
 
     def _line_free(self, a: tuple[float, float], b: tuple[float, float]) -> bool:
         steps = max(2, int(math.dist(a, b) / (RESOLUTION / 2)))
-        for k in range(steps + 1):
-            t = k / steps
-            if not self.free(a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t):
-                return False
-        return True
+        t = np.linspace(0.0, 1.0, steps + 1)[:, None]
+        points = np.asarray(a, float) + (np.asarray(b, float) - np.asarray(a, float)) * t
+        return bool(np.all(self.exact(points) >= FOOTPRINT))
 
     def plan(self, start: tuple[float, float], goal: tuple[float, float]) -> list[tuple[float, float]] | None:
         """A shortcut A* path from start to goal (both included), or None if there is none.

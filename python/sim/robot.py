@@ -85,6 +85,13 @@ class Robot:
             raise ValueError(f"unknown basic goal {goal!r} (one of {', '.join(self.GOALS)})")
         handle = GoalHandle(goal, params, self.sim.time)
         channels = _channels(goal, params)
+        for channel in channels:
+            # A goal cancelled earlier in this control tick ends now, not at the next step:
+            # its channel is free for the goal that follows it.
+            if channel in self.running and self.running[channel][0].cancelled:
+                cancelled = self.running[channel][0]
+                self._end(cancelled)
+                cancelled.succeed(self.sim.time, cancelled=True)
         busy = [c for c in channels if c in self.running and c.startswith(("arm", "hand"))]
         if busy:
             handle.fail(self.sim.time, Failure("hand_unavailable", {"reason": "busy", "channel": busy[0]}))

@@ -42,6 +42,7 @@ class Sim:
         self.dt = DT
         self.steps = 0
         self.step_seconds = 0.0  # wall time inside stepSimulation, for the overhead benchmark
+        self.oracle_seconds = 0.0  # wall time answering the knowledge base's geometric questions
         client = self.client
         p.setGravity(0.0, 0.0, -9.81, physicsClientId=client)
         p.setTimeStep(DT, physicsClientId=client)
