@@ -58,6 +58,11 @@ robot_parameter(drop_clearance, 0.012).     % a held thing let go this far above
 robot_parameter(percept_period, 0.5).        % the executive's perception cycle, s
 robot_parameter(view_distance, 0.98).        % base centre to the face of a place it looks at, m
 robot_parameter(table_view_distance, 0.5).
+robot_parameter(view_half_angle, 0.45).      % half the camera's 60 degree view, less a margin, rad
+robot_parameter(pour_turn, 2.2).              % a wrist turn that tips a held container past pouring, rad
+robot_parameter(pour_opening_offset, 0.4).    % its opening comes down this many heights beside the hand
+robot_parameter(pour_above, 0.25).            % the hand above the bottom of the container poured into, m
+robot_parameter(stir_aside, 0.25).            % the stirring hand drawn aside to let the camera look in, m
 robot_parameter(camera_height, 1.45).
 robot_parameter(camera_behind_centre, 0.12).
 robot_parameter(finger_velocity, 0.05).      % m/s
@@ -187,6 +192,7 @@ entity_object(Entity, Object) :-
 
 %   entity_in_hand(+Entity, ?Hand): Hand (any, both, left or right) holds the entity.
 entity_in_hand(Entity, Hand) :-
+    atom(Entity),                   % a description refers to nothing yet
     designator_reference(Entity, Object),
     (   Hand == any -> once(hand_holding(_, Object))
     ;   Hand == both -> hand_holding(left, Object), hand_holding(right, Object)

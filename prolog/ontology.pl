@@ -157,13 +157,13 @@ has(wooden_spoon, grasp_approaches, [top]).
 % Food.
 has(pasta, needs_tool, wooden_spoon).
 has(pasta, hands, none).
-has(pasta_package, size, [0.06, 0.12, 0.20]).
+has(pasta_package, size, [0.12, 0.06, 0.20]).
 has(pasta_package, mass, 0.5).
 has(obstacle, size, [0.40, 0.40, 0.60]).
 has(obstacle, mass, 8.0).
 has(obstacle, hands, both).
 has(pasta_package, material, cardboard).
-has(pasta_package, grasp_approaches, [top, side]).
+has(pasta_package, grasp_approaches, [side, top]).
 
 % Furniture and devices.
 has(furniture, material, wood).

@@ -15,6 +15,7 @@
             belief_holding/2,           % +Hand, +Object
             belief_released/1,          % +Hand
             association_distance/1,     % -Metres
+            held_association_distance/1, % -Metres
             object_candidate/4,         % +Type, +X, +Y, -Object
             object_new_name/2,          % +Type, -Object
             object_add/5,               % +Object, +Type, +[X, Y, Z, Yaw], +Time, +Props
@@ -67,6 +68,12 @@ ontology:individual_property(Object, Key, Value) :-
 %   A percept further than this from every believed object of its type is a new object.
 
 association_distance(0.12).
+
+%!  held_association_distance(-Metres) is det.
+%
+%   A percept this near the pose believed for a held object of its type is that object.
+
+held_association_distance(0.25).
 
 :- table ancestors/2 as incremental.
 ancestors(Type, Classes) :-

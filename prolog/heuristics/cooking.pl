@@ -9,9 +9,9 @@
             content_boiling/1,          % +Container
             content_cooked/1,           % +Container
             stirring_tool/1,            % -Designator
-            stirring_circle/6,          % +Container, +Hand, -Pose, -Look, -Above, -Circle
+            stirring_circle/7,          % +Container, +Hand, -Pose, -Look, -Above, -Circle, -Aside
             holding_hand/2,             % +Entity, -Hand
-            pouring_pose/5              % +From, +To, +Hand, -Pose, -Above
+            pouring_pose/6              % +From, +To, +Hand, -Pose, -Above, -Turn
           ]).
 :- use_module(library(lists), [numlist/3]).
 :- use_module(library(apply), [maplist/3]).
@@ -91,16 +91,16 @@ content_cooked(Container) :-
 stirring_tool(Tool) :-
     heuristics:designator_id(some(entity, [type(wooden_spoon)]), Tool).
 
-%!  stirring_circle(+Container, +Hand, -Pose, -Look, -Above, -Circle) is det.
+%!  stirring_circle(+Container, +Hand, -Pose, -Look, -Above, -Circle, -Aside) is det.
 %
 %   Where to stand to stir the content of the container with Hand (a step nearer than
-%   usual: the hand works high above the worktop), the point the
-%   camera watches (the container's opening), a circle of points for the hand that
-%   holds the wooden spoon and the point above the container to start from. The
-%   spoon is held flat from above, so the circle is as low as keeps it clear of the
-%   container's rim.
+%   usual: the hand works high above the worktop), the point the camera watches (the
+%   container's opening), a circle of points for the hand that holds the wooden spoon,
+%   the point above the container to start from, and a point beside it (to the hand's
+%   side) where the arm is out of the camera's view of the container. The spoon is held
+%   flat from above, so the circle is as low as keeps it clear of the container's rim.
 
-stirring_circle(Container, Hand, Pose, [X, Y, ZT], [X, Y, ZA], Circle) :-
+stirring_circle(Container, Hand, Pose, [X, Y, ZT], [X, Y, ZA], Circle, [AX, AY, ZA]) :-
     entity_object_now(Container, Object),
     object_pose(Object, [X, Y, Z|_]),
     (   object_property(Object, size, [_, _, H]) -> true ; H = 0.14 ),
@@ -110,7 +110,12 @@ stirring_circle(Container, Hand, Pose, [X, Y, ZT], [X, Y, ZA], Circle) :-
     ZA is ZT + 0.14,
     ZS is ZT + 0.08,
     numlist(0, 7, Is),
-    maplist(circle_point(X, Y, ZS, 0.04), Is, Circle).
+    maplist(circle_point(X, Y, ZS, 0.04), Is, Circle),
+    Pose = [_, _, Yaw],
+    heuristics:robot_parameter(stir_aside, D),
+    (   Hand == left -> Side = D ; Side is -D ),
+    AX is X - sin(Yaw)*Side,
+    AY is Y + cos(Yaw)*Side.
 
 circle_point(X, Y, Z, R, I, [PX, PY, Z]) :-
     A is I*pi/4,
@@ -119,23 +124,52 @@ circle_point(X, Y, Z, R, I, [PX, PY, Z]) :-
 
 %!  holding_hand(+Entity, -Hand) is det.
 %
-%   The hand that holds the entity.
+%   The hand that holds the entity (`both` when both hands do).
 %
 %   @throws plan_failure(entity_lost, _) if no hand holds it.
 
 holding_hand(Entity, Hand) :-
-    (   entity_object_now(Entity, Object), hand_holding(Hand, Object)
-    ->  true
+    (   entity_object_now(Entity, Object),
+        hand_holding(H, Object)
+    ->  (   hand_holding(left, Object), hand_holding(right, Object) -> Hand = both ; Hand = H )
     ;   heuristics:throw_failure(entity_lost, _{entity: Entity})
     ).
 
-%!  pouring_pose(+From, +To, +Hand, -Pose, -Above) is det.
+%!  pouring_pose(+From, +To, +Hand, -Pose, -Above, -Turn) is det.
 %
-%   Where to stand and where to hold From so that it empties into To.
+%   Where to stand and where to hold From, and how far to turn the wrist, so that From
+%   empties into To; From must be held in one hand.  The wrist turns towards the middle
+%   of its range (from the wrist angle the robot last reported); a turn to the right
+%   (negative) tips the opening of From, held from the side, down to the robot's left
+%   of the hand, about pour_opening_offset times its height, so the hand is held that
+%   far to the other side of To's middle.
+%
+%   @throws plan_failure(hand_unavailable, Context) for a thing held with both hands.
 
-pouring_pose(_From, To, Hand, Pose, [X, Y, Z]) :-
+pouring_pose(From, _To, both, _, _, _) :-
+    !,
+    heuristics:throw_failure(hand_unavailable,
+                             _{entity: From, reason: "tipping a thing held with both hands needs a turn of both arms about it, which the robot cannot make"}).
+pouring_pose(From, To, Hand, [SX, SY, SYaw], [X, Y, Z], Turn) :-
     entity_object_now(To, Target),
     object_pose(Target, [X0, Y0, Z0|_]),
-    heuristics:standing_pose_for_point([X0, Y0], Hand, Pose),
-    X = X0, Y = Y0,
-    Z is Z0 + 0.25.
+    heuristics:standing_pose_for_point([X0, Y0], Hand, [SX, SY, SYaw]),
+    pour_turn(Hand, Turn),
+    entity_object_now(From, Held),
+    (   object_property(Held, size, [_, _, H]) -> true ; H = 0.2 ),
+    heuristics:robot_parameter(pour_opening_offset, K),
+    heuristics:robot_parameter(pour_above, Above),
+    Side is sign(Turn)*K*H,
+    X is X0 - sin(SYaw)*Side,
+    Y is Y0 + cos(SYaw)*Side,
+    Z is Z0 + Above.
+
+pour_turn(Hand, Turn) :-
+    heuristics:robot_parameter(pour_turn, T),
+    (   robot_state(wrist, Wrists),
+        is_dict(Wrists),
+        get_dict(Hand, Wrists, Angle),
+        Angle < 0
+    ->  Turn = T
+    ;   Turn is -T
+    ).

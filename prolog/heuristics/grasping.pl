@@ -12,7 +12,7 @@
 :- use_module(library(apply), [maplist/3]).
 :- use_module('../designators', [designator_solution/2]).
 :- use_module('../designators/entities', [entity_radius/2]).
-:- use_module('../beliefs', [object_pose/2, robot_base_pose/1]).
+:- use_module('../beliefs', [object_pose/2, object_location/2, robot_base_pose/1]).
 :- use_module('../ontology', [object_property/3]).
 :- use_module('../semantic_map', [furniture/2, furniture_size/2]).
 
@@ -169,7 +169,8 @@ object_height(Object, H) :-
 %!  lift_position(+Entity, +Hand, -Position, -Grasp) is det.
 %
 %   Straight up from where the hand holds the entity: a few centimetres inside a
-%   cupboard or drawer, where a board may be close above, more in the open.
+%   cupboard, where a board may be close above, more in the open (on a worktop or a
+%   table, in the sink) and out of a drawer.
 %
 %   @throws plan_failure(hand_unavailable, Context) if the hand's position is unknown.
 
@@ -179,7 +180,9 @@ lift_position(Entity, Hand, [X, Y, Z], Grasp) :-
     (   heuristics:furniture_at_point([X, Y], Furniture),
         furniture(Furniture, drawer)
     ->  heuristics:robot_parameter(lift_height_drawer, H)
-    ;   depth_inside_furniture([X, Y], Depth), Depth > 0.0
+    ;   object_location(Object, in(Container)),
+        \+ furniture(Container, sink),     % open above
+        depth_inside_furniture([X, Y], Depth), Depth > 0.0
     ->  heuristics:robot_parameter(lift_height_inside, H)
     ;   heuristics:robot_parameter(lift_height, H)
     ),

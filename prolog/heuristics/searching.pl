@@ -1,14 +1,15 @@
 :- module(searching_heuristics,
           [ search_place/2,             % +Entity, -Place
             view_pose/3,                % +Place, -Pose, -Tilt
+            view_pans/2,                % +Place, -Pans
             camera_angles_towards/3     % +Point, -Pan, -Tilt
           ]).
-:- use_module(library(lists), [member/2, append/3, sum_list/2]).
+:- use_module(library(lists), [member/2, append/3, sum_list/2, max_list/2]).
 :- use_module(library(aggregate), [aggregate_all/3]).
 :- use_module('../designators', [designator_description/2]).
-:- use_module('../semantic_map', [furniture/2, furniture_pose/2, furniture_size/2,
+:- use_module('../semantic_map', [furniture/2, furniture_pose/2, furniture_size/2, door_of/2,
                                   storage_place/2, container_region/4, supporting_surface/3]).
-:- use_module('../articulations', [articulation_target/3]).
+:- use_module('../articulations', [articulation_target/3, articulation_working_pose/3]).
 :- use_module('../beliefs', [robot_base_pose/1]).
 :- use_module('../ontology', [subclass_of/2]).
 
@@ -24,7 +25,8 @@ in module heuristics, which imports this module.
 %
 %   The perceive strategy of the paper, after looking from where the robot is: the
 %   places where things of the designator's type are usually kept, then the other
-%   places of the semantic map where things stand (surfaces, containers, drawers).
+%   places of the semantic map where things stand (surfaces, containers, drawers),
+%   leaving out those behind a door the robot cannot open.
 
 search_place(Entity, Place) :-
     designator_description(Entity, some(entity, Props)),
@@ -35,7 +37,13 @@ search_place(Entity, Place) :-
                  once(( supporting_surface(P, _, _) ; container_region(P, _, _, _) )),
                  \+ memberchk(P, Kept) ), Others),
     append(Kept, Others, Places),
-    member(Place, Places).
+    member(Place, Places),
+    openable(Place).
+
+% A place behind a door is searched only where the robot knows how to open the door
+% (it has no way to pull a door down on a bottom hinge, the dishwasher's).
+openable(Place) :-
+    forall(door_of(Door, Place), articulation_working_pose(Door, open, _)).
 
 %!  camera_angles_towards(+Point, -Pan, -Tilt) is det.
 %
@@ -68,6 +76,33 @@ view_pose(Place, [X, Y, Yaw], Tilt) :-
     heuristics:robot_parameter(camera_height, CH),
     heuristics:robot_parameter(camera_behind_centre, CB),
     Tilt is atan2(CH - TZ, Dist + CB).
+
+%!  view_pans(+Place, -Pans) is det.
+%
+%   The camera's pan angles (positive to the left of the base's heading) that together
+%   see all of Place from its view pose: straight ahead when the footprint fits in the
+%   camera's view, else evenly spread, so that the outer views reach its ends.
+
+view_pans(Place, Pans) :-
+    view_pose(Place, [X, Y, Yaw], _),
+    furniture_size(Place, [D, W|_]),
+    HD is D/2, HW is W/2, ND is -HD, NW is -HW,
+    findall(B,
+            ( member(U-V, [HD-HW, HD-NW, ND-HW, ND-NW]),
+              heuristics:world_point(Place, [U, V], [CX, CY]),
+              B0 is atan2(CY - Y, CX - X) - Yaw,
+              B is abs(atan2(sin(B0), cos(B0))) ),
+            Bearings),
+    max_list(Bearings, Half),
+    heuristics:robot_parameter(view_half_angle, View),
+    (   Half =< View
+    ->  Pans = [0.0]
+    ;   N is max(2, ceiling(Half / View)),
+        Outer is Half - View,
+        Step is 2*Outer/(N - 1),
+        Last is N - 1,
+        findall(P, ( between(0, Last, I), P is Outer - I*Step ), Pans)
+    ).
 
 %   The base stands a view distance from the face it looks at, in direction A from the
 %   middle of the place: a table's half length or half width, as A points.

@@ -121,6 +121,13 @@ plans:plan(arm_wrist_turned(Hand, Angle),
           description: "Turn the wrist of one arm."
         }).
 
+plans:plan(arm_wrist_turned_by(Hand, Turn),
+    plan{ level: basic_goal,
+          inputs: [hand-Hand, turn-Turn],
+          subgoals: perform(wrist_turn, _{arm: Hand, by: Turn}),
+          description: "Turn the wrist of one arm by an angle from where it is."
+        }).
+
 plans:plan(arm_at_idle_pose(Hand),
     plan{ level: basic_goal,
           inputs: [hand-Hand],

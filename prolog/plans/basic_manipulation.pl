@@ -37,6 +37,13 @@ plans:plan(wrist_turned(Hand, Angle),
           description: "Turn the wrist, with what the hand holds."
         }).
 
+plans:plan(wrist_turned_by(Hand, Turn),
+    plan{ level: basic_manipulation,
+          inputs: [hand-Hand, turn-Turn],
+          subgoals: achieve(arm_wrist_turned_by(Hand, Turn)),
+          description: "Turn the wrist by an angle, with what the hand holds (tip it over, set it upright)."
+        }).
+
 plans:plan(empty_grippers_opened,
     plan{ level: basic_manipulation,
           heuristics: [opening_velocity(left, V)],

@@ -59,14 +59,17 @@ plans:plan(content_stirred_with(Container, Tool, Condition),
     plan{ level: higher_level,
           inputs: [container-Container, tool-Tool, until-Condition],
           heuristics: [ holding_hand(Tool, Hand),
-                        stirring_circle(Container, Hand, Pose, Look, Above, Circle) ],
+                        stirring_circle(Container, Hand, Pose, Look, Above, Circle, Aside) ],
           subgoals: seq([ achieve(robot_at_pose(Pose)),
                           achieve(camera_looking_at(Look)),
                           achieve(hand_at_pose(Hand, Above, top)),
                           pursue([ wait_for(believed(Condition)),
-                                   loop(achieve(hand_at_pose_via(Hand, Above, top, Circle))) ]),
+                                   loop(seq([ achieve(hand_at_pose_via(Hand, Above, top, Circle)),
+                                              achieve(hand_at_pose(Hand, Aside, top)),
+                                              try_in_order([perceive(Container), seq([])]),
+                                              achieve(hand_at_pose(Hand, Above, top)) ])) ]),
                           achieve(hand_at_pose(Hand, Above, top)) ]),
-          description: "Stand at the container, watch it, and stir with the tool in hand, round and round, until the condition holds."
+          description: "Stand at the container and stir with the tool in hand, round and round, until the condition holds; after each round the arm is drawn aside and the robot looks in (the arm hides the container while it stirs)."
         }).
 
 plans:plan(content_transfilled(From0, To0),
@@ -85,13 +88,15 @@ plans:plan(content_poured(From, To),
     plan{ level: higher_level,
           inputs: [from-From, to-To],
           heuristics: [ holding_hand(From, Hand),
-                        pouring_pose(From, To, Hand, Pose, Above) ],
+                        pouring_pose(From, To, Hand, Pose, Above, Turn),
+                        Back is -Turn ],
           subgoals: seq([ achieve(robot_at_pose(Pose)),
                           achieve(hand_at_pose(Hand, Above, side)),
-                          achieve(wrist_turned(Hand, 2.2)),
+                          achieve(camera_looking_at(Above)),
+                          achieve(wrist_turned_by(Hand, Turn)),
                           wait_for(believed(container_empty(From)), 10.0, location_unreachable),
-                          achieve(wrist_turned(Hand, 0.0)) ]),
-          description: "Pour the content of a held container into another one by turning the wrist over it."
+                          achieve(wrist_turned_by(Hand, Back)) ]),
+          description: "Pour the content of a held container into another one: hold it beside the other's middle, watch it, tip it over until it is seen empty, set it upright."
         }).
 
 plans:holds(device_switched(Device, State)) :-

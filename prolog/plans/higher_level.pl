@@ -29,19 +29,31 @@ plans:plan(entity_perceived(Entity0),
 plans:plan(place_inspected(Place),
     plan{ level: higher_level,
           inputs: [place-Place],
-          heuristics: [view_pose(Place, Pose, Tilt)],
+          heuristics: [ view_pose(Place, Pose, Tilt),
+                        view_pans(Place, Pans) ],
           subgoals: seq([ achieve(arms_idle),
                           achieve(entity_opened(Place)),
                           achieve(robot_at_pose(Pose)),
-                          achieve(camera_pointed(0.0, Tilt, 1.0)) ]),
-          description: "Stand in front of a place, open it if it is closed, and look at it."
+                          achieve(camera_swept(Pans, Tilt)) ]),
+          description: "Stand in front of a place, open it if it is closed, and look it over, from one end to the other where it is wider than the camera sees."
         }).
 
-% Figure 4 of the paper.
-plans:plan(entity_picked_up(Entity, Requested),
+plans:plan(camera_swept([Pan|Pans], Tilt),
     plan{ level: higher_level,
-          inputs: [entity-Entity, hand-Requested],
-          heuristics: [ entity_container(Entity, Container),
+          inputs: [pans-[Pan|Pans], tilt-Tilt],
+          subgoals: seq([ achieve(camera_pointed(Pan, Tilt, 1.0)),
+                          achieve(camera_swept(Pans, Tilt)) ]),
+          description: "Point the camera at each pan angle in turn (what it sees at each reaches the beliefs)."
+        }).
+
+plans:holds(camera_swept([], _)).
+
+% Figure 4 of the paper.
+plans:plan(entity_picked_up(Entity0, Requested),
+    plan{ level: higher_level,
+          inputs: [entity-Entity0, hand-Requested],
+          heuristics: [ designator_id(Entity0, Entity),
+                        entity_container(Entity, Container),
                         chosen_hand(Entity, Requested, Hand) ],
           prepare: [enclosing_entity_opened(Entity, Container)],
           subgoals: seq([ achieve(robot_at_grip_pose(Entity, Hand)),

@@ -185,6 +185,7 @@ def robot_state_dict(state: Any) -> dict[str, Any]:
             "moving": state.base_moving,
             "hand_positions": {arm: [round(v, 4) for v in pos] for arm, pos in state.hands.items()},
             "idle": dict(state.idle),
+            "wrist": {arm: round(joints[-1], 4) for arm, joints in state.joints.items()},
             "touch": {hand: list(t) for hand, t in state.touch.items()},
             "wet": dict(state.wet)}
 

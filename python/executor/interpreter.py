@@ -184,6 +184,10 @@ class Perform(Task):
     def on_tick(self, ctx: Context) -> None:
         status = self.handle.status.name
         if status == "SUCCEEDED":
+            if self.goal == "camera":
+                # The camera has come to rest at a new direction: what it sees there
+                # reaches the beliefs now, not at the next periodic frame.
+                self.interpreter.perceive_now()
             self.succeed(ctx, dict(self.handle.result or {}))
         elif status == "FAILED":
             failure = self.handle.failure

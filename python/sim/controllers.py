@@ -68,7 +68,7 @@ class ArmGoal:
         idx = robot.model.arms[arm]
         current = np.array(robot.model.joint_positions(idx.joints))
         target = current.copy()
-        target[-1] = float(params["angle"])
+        target[-1] = current[-1] + float(params["by"]) if "by" in params else float(params["angle"])
         if not idx.lower[-1] <= target[-1] <= idx.upper[-1]:
             raise GoalError("location_unreachable", reason="wrist angle outside its limits", angle=target[-1])
         return cls(robot, arm, [current, target], float(params.get("max_vel", 1.5)), False)

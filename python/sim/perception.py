@@ -82,7 +82,7 @@ class Camera:
         pos, orn = p.getBasePositionAndOrientation(obj.body, physicsClientId=self.client)
         rot = np.array(p.getMatrixFromQuaternion(orn, physicsClientId=self.client)).reshape(3, 3)
         h = obj.type.height
-        return [(np.array(pos) + rot @ np.array([0.0, 0.0, h * f]), obj.body, None) for f in (0.5, 0.92)]
+        return [(np.array(pos) + rot @ np.array([0.0, 0.0, h * f]), obj.body, None) for f in (0.1, 0.5, 0.92)]
 
     def perceive(self) -> list[Percept]:
         """Percepts of the visible objects and named parts, in a stable order."""

@@ -144,6 +144,22 @@ test(both_hands_hold) :-
     hand_holding(right, cup_1),
     \+ hand_free(_).
 
+test(held_object_seen_turned_in_the_hand, Os == [cup_1]) :-
+    cups(_),
+    robot_state_update(_{time: 1.0, base: [4.3, 3.0, 0.0]}),
+    belief_holding(left, cup_1),
+    object_pose(cup_1, [X, Y, Z, _]),
+    X1 is X + 0.15, Z1 is Z + 0.1,          % 18 cm off: further than a free object's
+    percept(cup, [X1, Y, Z1, 0.0], _{}, P),
+    belief_percepts([P], 2.0, Os).
+
+test(free_object_seen_as_far_off_is_another, Os == [cup_3]) :-
+    cups(_),
+    object_pose(cup_1, [X, Y, Z, _]),
+    X1 is X - 0.15, Z1 is Z + 0.1,
+    percept(cup, [X1, Y, Z1, 0.0], _{}, P),
+    belief_percepts([P], 2.0, Os).
+
 test(object_moved_is_stale_until_seen) :-
     cups(_),
     object_moved(cup_1),

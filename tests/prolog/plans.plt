@@ -29,6 +29,19 @@ test(set_the_table_hierarchy_is_deep, true(Depth >= 7)) :-
 test(levels_of_abstraction, true(Levels == [activity, basic_goal, basic_manipulation, higher_level])) :-
     setof(L, N^goal_level(N, L), Levels).
 
+test(a_wide_place_is_looked_over_in_views, true(Pans-Narrow == [Left, Right]-[0.0])) :-
+    heuristics:view_pans(worktop, [Left, Right]),     % the 2.4 m worktop
+    Left > 0.2, Right =:= -Left,
+    heuristics:view_pans(cupboard, Narrow),
+    Pans = [Left, Right].
+
+test(no_search_behind_a_door_the_robot_cannot_open, true(Places == [cupboard, table, worktop, drawer])) :-
+    heuristics:designator_id(some(entity, [type(cup)]), D),
+    findall(P, heuristics:search_place(D, P), Places).      % not the dishwasher
+
+test(sweeping_the_camera_points_it_at_each_pan, true(Subs == [camera_pointed, camera_swept])) :-
+    findall(S, subgoal_of(camera_swept, S), Subs).
+
 test(basic_goal_plan, true(X =:= 1.0)) :-
     goal_plan(robot_turned(0.5), with_failure_handling(seq([perform(base_turn, _)]), _)),
     goal_plan(robot_at_pose([1.0, 2.0, 0.0]), with_failure_handling(seq([perform(base_navigate, Params)]), _)),

@@ -95,3 +95,14 @@ def test_a_plate_is_taken_from_under_the_cupboards_board_and_put_on_the_table(kb
     assert len(on_table) == 1
     assert sim.part_position("cupboard_door") < 0.1
 
+
+
+def test_the_pasta_is_poured_from_its_package_into_the_pot(kb, sim):
+    goal = "content_transfilled(some(entity,[type(pasta_package)]),some(entity,[type(cooking_pot)]))"
+    result = Executive(sim, kb, Trace()).run(goal, 1, time_limit=200)
+    assert result.success, result.failure
+    pot, package = sim.object_named("cooking_pot"), sim.object_named("pasta_package")
+    assert pot.content.get("pasta", 0.0) == pytest.approx(0.5, abs=0.01)
+    assert sum(package.content.values()) < 0.01 and sim.processes.spilled < 0.01
+    _, _, _, roll, pitch = _pose(sim, "pasta_package")
+    assert abs(roll) < 0.2 and abs(pitch) < 0.2   # set upright again in the hand

@@ -81,6 +81,19 @@ def test_busy_arm_is_unavailable(sim):
     assert run(sim, "wrist_turn", {"arm": "right", "angle": wrist}).status is GoalStatus.SUCCEEDED
 
 
+def test_cancelled_goal_frees_its_arm_at_once(sim):
+    wrist = sim.robot.state().joints["right"][-1]
+    first = sim.robot.start("wrist_turn", {"arm": "right", "angle": wrist + 0.5})
+    sim.step(4)
+    first.cancel()
+    second = sim.robot.start("wrist_turn", {"arm": "right", "angle": wrist})
+    assert first.status is GoalStatus.SUCCEEDED and first.result.get("cancelled") is True
+    assert second.failure is None
+    sim.run_until_done(second)
+    assert second.status is GoalStatus.SUCCEEDED, second.failure
+    assert sim.robot.state().joints["right"][-1] == pytest.approx(wrist, abs=0.03)
+
+
 def test_wrist_turn_limits(sim):
     assert run(sim, "wrist_turn", {"arm": "right", "angle": 7.0}).failure.kind == "location_unreachable"
 
