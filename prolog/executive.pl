@@ -216,8 +216,9 @@ believable(content_cooked(_)).
 
 %!  executive_perceive(+DesignatorText, -Object) is semidet.
 %
-%   Binds the designator to the best matching believed object, after the executive has
-%   fed the current percepts to the beliefs.
+%   Binds the designator to the best matching believed object that no hand holds (or,
+%   when the only match is in a hand, to that one), after the executive has fed the
+%   current percepts to the beliefs.
 
 executive_perceive(Text, Object) :-
     goal_term(Text, Designator),
@@ -227,6 +228,10 @@ executive_perceive(Text, Object) :-
 designator_next_free(Designator, Object) :-
     designator_solution(Designator, Object),
     \+ hand_holding(_, Object),
+    !.
+designator_next_free(Designator, Object) :-   % the only match is in the robot's hand
+    designator_solution(Designator, Object),
+    hand_holding(_, Object),
     !.
 
 %!  executive_goal(+Name, +Options:dict, -GoalText) is det.

@@ -62,6 +62,8 @@ robot_parameter(view_half_angle, 0.45).      % half the camera's 60 degree view,
 robot_parameter(pour_turn, 2.2).              % a wrist turn that tips a held container past pouring, rad
 robot_parameter(pour_opening_offset, 0.4).    % its opening comes down this many heights beside the hand
 robot_parameter(pour_above, 0.25).            % the hand above the bottom of the container poured into, m
+robot_parameter(pour_two_hand_short, 0.09).   % a two-hand pour: the middle held this far short of the target's, m
+robot_parameter(pour_two_hand_tilt, -1.95).   % both wrists pitched forward by this, rad
 robot_parameter(stir_aside, 0.25).            % the stirring hand drawn aside to let the camera look in, m
 robot_parameter(camera_height, 1.45).
 robot_parameter(camera_behind_centre, 0.12).
@@ -274,11 +276,17 @@ hand_can_grip(Hand, Object) :-
 
 %!  carry_hand(+Entity, +Location, -Hand) is det.
 %
-%   The carrying plan's choice of hand, from both ends: among the hands that can grip
-%   the entity from a standing pose clear of open doors, the one whose standing poses
-%   for picking and for placing lie closest together, so that the robot drives least
-%   between them.
+%   The carrying plan's choice of hand, from both ends: the hand (or hands) that hold
+%   the entity already; else, among the hands that can grip the entity from a standing
+%   pose clear of open doors, the one whose standing poses for picking and for placing
+%   lie closest together, so that the robot drives least between them.
 
+carry_hand(Entity, _Location, Hand) :-
+    entity_in_hand(Entity, both), !,
+    Hand = both.
+carry_hand(Entity, _Location, Hand) :-
+    entity_in_hand(Entity, H), !,           % already held (poured from): carried on
+    Hand = H.
 carry_hand(Entity, Location, Hand) :-
     entity_object(Entity, Object),
     findall(H, designator_solution(some(hand, [hand_free, gripable_with(Object)]), H), Hands0),

@@ -11,7 +11,9 @@
             stirring_tool/1,            % -Designator
             stirring_circle/7,          % +Container, +Hand, -Pose, -Look, -Above, -Circle, -Aside
             holding_hand/2,             % +Entity, -Hand
-            pouring_pose/6              % +From, +To, +Hand, -Pose, -Above, -Turn
+            pouring_pose/6,             % +From, +To, +Hand, -Pose, -Above, -Turn
+            two_hand_pouring_pose/3,    % +From, +To, -Pose
+            two_hand_pouring_hands/7    % +From, +To, -Left, -Right, -Grasps, -Look, -Tilt
           ]).
 :- use_module(library(lists), [numlist/3]).
 :- use_module(library(apply), [maplist/3]).
@@ -19,6 +21,7 @@
 :- use_module('../designators').
 :- use_module('../beliefs').
 :- use_module('../ontology', [object_property/3]).
+:- use_module(grasping, [held_grasp/3]).
 
 /** <module> Heuristics of the cooking plans: switches, water, stirring, pouring
 
@@ -143,13 +146,7 @@ holding_hand(Entity, Hand) :-
 %   (negative) tips the opening of From, held from the side, down to the robot's left
 %   of the hand, about pour_opening_offset times its height, so the hand is held that
 %   far to the other side of To's middle.
-%
-%   @throws plan_failure(hand_unavailable, Context) for a thing held with both hands.
 
-pouring_pose(From, _To, both, _, _, _) :-
-    !,
-    heuristics:throw_failure(hand_unavailable,
-                             _{entity: From, reason: "tipping a thing held with both hands needs a turn of both arms about it, which the robot cannot make"}).
 pouring_pose(From, To, Hand, [SX, SY, SYaw], [X, Y, Z], Turn) :-
     entity_object_now(To, Target),
     object_pose(Target, [X0, Y0, Z0|_]),
@@ -173,3 +170,52 @@ pour_turn(Hand, Turn) :-
     ->  Turn = T
     ;   Turn is -T
     ).
+
+%!  two_hand_pouring_pose(+From, +To, -Pose) is det.
+%
+%   Where to stand to pour into To from From, held in both hands: facing To as for a
+%   two-hand put-down, placed so that From, where the hands hold it now relative to
+%   the base, comes to pour_two_hand_short short of To's middle (the arms then hardly
+%   move before they tip it).
+
+two_hand_pouring_pose(From, To, [SX, SY, Yaw]) :-
+    entity_object_now(To, Target),
+    object_pose(Target, [X0, Y0|_]),
+    heuristics:standing_pose_for_point([X0, Y0], both, [_, _, Yaw]),
+    entity_object_now(From, Held),
+    object_pose(Held, [OX, OY|_]),
+    robot_base_pose([BX, BY, BYaw]),
+    DX is cos(BYaw)*(OX - BX) + sin(BYaw)*(OY - BY),     % From in the base's frame
+    DY is -sin(BYaw)*(OX - BX) + cos(BYaw)*(OY - BY),
+    heuristics:robot_parameter(pour_two_hand_short, Short),
+    CX is X0 - cos(Yaw)*Short,
+    CY is Y0 - sin(Yaw)*Short,
+    SX is CX - (cos(Yaw)*DX - sin(Yaw)*DY),
+    SY is CY - (sin(Yaw)*DX + cos(Yaw)*DY).
+
+%!  two_hand_pouring_hands(+From, +To, -Left, -Right, -Grasps, -Look, -Tilt) is det.
+%
+%   Pouring from a container held in both hands, from where the robot stands: where
+%   the hands hold From (at their height, with its middle pour_two_hand_short short of
+%   To's middle: pitching both wrists forward by Tilt swings it forward and tips its
+%   far rim down over To's middle), the grasps they hold it with, the point the camera
+%   watches (From's middle) and the pitch.
+%
+%   @throws plan_failure(hand_unavailable, Context) if a hand's position is unknown.
+
+two_hand_pouring_hands(From, To, Left, Right, Grasps, [CX, CY, LZ], Tilt) :-
+    entity_object_now(To, Target),
+    object_pose(Target, [X0, Y0, _|_]),
+    robot_base_pose([_, _, Yaw]),
+    entity_object_now(From, Held),
+    held_grasp(Held, both, Grasps),
+    object_pose(Held, [OX, OY, _|_]),
+    heuristics:hand_position(left, [LX0, LY0, LZ]),
+    heuristics:hand_position(right, [RX0, RY0, RZ]),
+    heuristics:robot_parameter(pour_two_hand_short, Short),
+    heuristics:robot_parameter(pour_two_hand_tilt, Tilt),
+    CX is X0 - cos(Yaw)*Short,
+    CY is Y0 - sin(Yaw)*Short,
+    LX is LX0 - OX + CX, LY is LY0 - OY + CY,
+    RX is RX0 - OX + CX, RY is RY0 - OY + CY,
+    Left = [LX, LY, LZ], Right = [RX, RY, RZ].

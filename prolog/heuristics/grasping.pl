@@ -2,6 +2,7 @@
           [ grip_trajectory/5,          % +Entity, +Hand, -Approach, -Grip, -Grasp
             two_hand_grip/6,            % +Entity, -LeftApproach, -RightApproach, -LeftGrip, -RightGrip, -Grasps
             lift_position/4,            % +Entity, +Hand, -Position, -Grasp
+            held_grasp/3,               % +Object, +Hand, -Grasp
             two_hand_lift/4,            % +Entity, -Left, -Right, -Grasps
             retract_points/5,           % +Entity, +Hand, -Out, -Carry, -Grasp
             drop_trajectory/6,          % +Entity, +Hand, +Point, -Approach, -Put, -Grasp

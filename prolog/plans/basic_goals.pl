@@ -128,6 +128,13 @@ plans:plan(arm_wrist_turned_by(Hand, Turn),
           description: "Turn the wrist of one arm by an angle from where it is."
         }).
 
+plans:plan(arm_wrist_pitched_by(Hand, Turn),
+    plan{ level: basic_goal,
+          inputs: [hand-Hand, turn-Turn],
+          subgoals: perform(wrist_turn, _{arm: Hand, by: Turn, joint: pitch}),
+          description: "Pitch the wrist of one arm, or of both together, by an angle from where it is."
+        }).
+
 plans:plan(arm_at_idle_pose(Hand),
     plan{ level: basic_goal,
           inputs: [hand-Hand],

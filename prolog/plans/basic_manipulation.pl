@@ -44,6 +44,13 @@ plans:plan(wrist_turned_by(Hand, Turn),
           description: "Turn the wrist by an angle, with what the hand holds (tip it over, set it upright)."
         }).
 
+plans:plan(wrist_pitched_by(Hand, Turn),
+    plan{ level: basic_manipulation,
+          inputs: [hand-Hand, turn-Turn],
+          subgoals: achieve(arm_wrist_pitched_by(Hand, Turn)),
+          description: "Pitch the wrist (both wrists, for a thing held in both hands) by an angle: tip what the hands hold forward or back."
+        }).
+
 plans:plan(empty_grippers_opened,
     plan{ level: basic_manipulation,
           heuristics: [opening_velocity(left, V)],

@@ -88,6 +88,7 @@ plans:plan(content_poured(From, To),
     plan{ level: higher_level,
           inputs: [from-From, to-To],
           heuristics: [ holding_hand(From, Hand),
+                        one_hand(Hand),
                         pouring_pose(From, To, Hand, Pose, Above, Turn),
                         Back is -Turn ],
           subgoals: seq([ achieve(robot_at_pose(Pose)),
@@ -97,6 +98,29 @@ plans:plan(content_poured(From, To),
                           wait_for(believed(container_empty(From)), 10.0, location_unreachable),
                           achieve(wrist_turned_by(Hand, Back)) ]),
           description: "Pour the content of a held container into another one: hold it beside the other's middle, watch it, tip it over until it is seen empty, set it upright."
+        }).
+
+plans:plan(content_poured(From, To),
+    plan{ level: higher_level,
+          inputs: [from-From, to-To],
+          heuristics: [ holding_hand(From, both),
+                        two_hand_pouring_pose(From, To, Pose) ],
+          subgoals: seq([ achieve(robot_at_pose(Pose)),
+                          achieve(content_tipped_into(From, To)) ]),
+          description: "Pour the content of a container held in both hands into another one: stand where the container, as the hands hold it, comes just short of the other's middle, and tip it over."
+        }).
+
+plans:plan(content_tipped_into(From, To),
+    plan{ level: higher_level,
+          inputs: [from-From, to-To],
+          heuristics: [ two_hand_pouring_hands(From, To, Left, Right, Grasps, Look, Tilt),
+                        Back is -Tilt ],
+          subgoals: seq([ achieve(hands_at_pose_straight(Left, Right, Grasps)),
+                          achieve(camera_looking_at(Look)),
+                          achieve(wrist_pitched_by(both, Tilt)),
+                          wait_for(believed(container_empty(From)), 15.0, location_unreachable),
+                          achieve(wrist_pitched_by(both, Back)) ]),
+          description: "Hold a container held in both hands just short of another's middle, tip it forward with both wrists until it is seen empty, tip it back."
         }).
 
 plans:holds(device_switched(Device, State)) :-

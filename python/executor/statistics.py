@@ -30,7 +30,7 @@ def plan_classes(goal: str, params: dict) -> list[str]:
         return ["navigation"]
     if goal == "base_turn":
         return ["turning"]
-    if goal == "arms_pose":
+    if goal == "arms_pose" or (goal == "wrist_turn" and params.get("arm") == "both"):
         return ["left arm", "right arm"]
     if goal in ("arm_pose", "arm_joints", "wrist_turn") and params.get("arm") in ("left", "right"):
         return [f"{params['arm']} arm"]

@@ -20,7 +20,11 @@ if TYPE_CHECKING:
     from .robot import Robot
 
 SETTLE_TOLERANCE = 0.03
+LAG_TOLERANCE = 0.15
+COMPLIANT_SETTLE = 0.3   # both wrists turning a thing held in both hands
+COMPLIANT_LAG = 0.4
 STUCK_S = 0.6
+WRIST_JOINTS = {"pitch": -2, "roll": -1}   # indices in an arm's joints (b21_model.ARM_JOINTS)
 
 
 def _limits_ok(lower: tuple[float, ...], upper: tuple[float, ...], angles: list[float]) -> bool:
@@ -40,6 +44,9 @@ class ArmGoal:
         self.robot, self.arm = robot, arm
         self.motion = ArmMotion(arm, waypoints, max_vel)
         self.planned = planned
+        # How far (rad, any joint) the arm may lag behind its target before it counts as
+        # blocked, and lie off its last waypoint when it has settled.
+        self.lag_tolerance, self.settle_tolerance = LAG_TOLERANCE, SETTLE_TOLERANCE
         self.moved = float(sum(np.max(np.abs(b - a)) for a, b in zip(waypoints, waypoints[1:])))
 
     @classmethod
@@ -64,14 +71,30 @@ class ArmGoal:
 
     @classmethod
     def wrist(cls, robot: Robot, params: dict[str, Any]) -> ArmGoal:
+        """The wrist's roll (or, with joint "pitch", its pitch) to an angle or by a turn."""
         arm = robot.arm_param(params)
         idx = robot.model.arms[arm]
+        joint = WRIST_JOINTS.get(str(params.get("joint", "roll")))
+        if joint is None:
+            raise GoalError("location_unreachable", reason="the wrist joint is roll or pitch", joint=params.get("joint"))
         current = np.array(robot.model.joint_positions(idx.joints))
         target = current.copy()
-        target[-1] = current[-1] + float(params["by"]) if "by" in params else float(params["angle"])
-        if not idx.lower[-1] <= target[-1] <= idx.upper[-1]:
-            raise GoalError("location_unreachable", reason="wrist angle outside its limits", angle=target[-1])
+        target[joint] = current[joint] + float(params["by"]) if "by" in params else float(params["angle"])
+        if not idx.lower[joint] <= target[joint] <= idx.upper[joint]:
+            raise GoalError("location_unreachable", reason="wrist angle outside its limits", angle=target[joint])
         return cls(robot, arm, [current, target], float(params.get("max_vel", 1.5)), False)
+
+    @classmethod
+    def wrists(cls, robot: Robot, params: dict[str, Any]) -> ArmGoal | ArmsGoal:
+        """A wrist turn of one arm, or of both together (`arm: both`), as one goal."""
+        if params.get("arm") != "both":
+            return cls.wrist(robot, params)
+        goal = ArmsGoal(robot, {"left": params, "right": params}, make=cls.wrist)
+        # Two wrists turning one held thing are not quite parallel: the grip lets neither
+        # reach its own target exactly, so both are allowed to lag and settle off it.
+        for arm_goal in goal.goals.values():
+            arm_goal.lag_tolerance, arm_goal.settle_tolerance = COMPLIANT_LAG, COMPLIANT_SETTLE
+        return goal
 
     @classmethod
     def pose(cls, robot: Robot, params: dict[str, Any]) -> ArmGoal:
@@ -116,7 +139,7 @@ class ArmGoal:
         drive_arm(robot.model, self.arm, target)
         actual = np.array(robot.model.joint_positions(robot.model.arms[self.arm].joints))
         error = float(np.max(np.abs(actual - target)))
-        self.motion.lag = self.motion.lag + dt if error > 0.15 else 0.0
+        self.motion.lag = self.motion.lag + dt if error > self.lag_tolerance else 0.0
         if self.motion.lag > STUCK_S:
             grasp = robot.hands.grasps.get(self.arm)
             if grasp is not None and grasp.articulated:
@@ -125,7 +148,7 @@ class ArmGoal:
             raise GoalError("location_unreachable", reason="the arm is blocked", lag=error)
         if last:
             self.motion.settle += dt
-            if error < SETTLE_TOLERANCE:
+            if error < self.settle_tolerance:
                 return True
             if self.motion.settle > 1.5:
                 raise GoalError("location_unreachable", reason="the arm does not settle at the target", error=error)
@@ -151,12 +174,13 @@ def _synchronise(a: ArmMotion, b: ArmMotion) -> None:
 class ArmsGoal:
     """Both arms together: succeeds when both do, fails when either fails."""
 
-    def __init__(self, robot: Robot, params: dict[str, Any]) -> None:
+    def __init__(self, robot: Robot, params: dict[str, Any],
+                 make: Callable[[Robot, dict[str, Any]], ArmGoal] = ArmGoal.pose) -> None:
         self.goals = {}
         for arm in ("left", "right"):
             sub = dict(params[arm])
             sub["arm"] = arm
-            self.goals[arm] = ArmGoal.pose(robot, sub)
+            self.goals[arm] = make(robot, sub)
         self.done = {arm: False for arm in self.goals}
         _synchronise(self.goals["left"].motion, self.goals["right"].motion)
 

@@ -36,7 +36,7 @@ def _channels(name: str, params: dict[str, Any]) -> list[str]:
         return ["base"]
     if name == "camera":
         return ["camera"]
-    if name == "arms_pose":
+    if name == "arms_pose" or (name == "wrist_turn" and params.get("arm") == "both"):
         return ["arm:left", "arm:right"]
     if name in ("gripper", "gripper_dry"):
         return [f"hand:{params.get('hand')}"]
@@ -48,7 +48,7 @@ class Robot:
 
     GOALS: dict[str, Callable[..., Any]] = {
         "base_turn": BaseTurn, "base_navigate": BaseNavigate, "arm_joints": ArmGoal.joints,
-        "arm_pose": ArmGoal.pose, "arms_pose": ArmsGoal, "wrist_turn": ArmGoal.wrist, "gripper": GripperGoal,
+        "arm_pose": ArmGoal.pose, "arms_pose": ArmsGoal, "wrist_turn": ArmGoal.wrists, "gripper": GripperGoal,
         "camera": CameraGoal, "gripper_dry": DryGoal}
 
     def __init__(self, sim: Sim, start: tuple[float, float, float]) -> None:

@@ -106,3 +106,17 @@ def test_the_pasta_is_poured_from_its_package_into_the_pot(kb, sim):
     assert sum(package.content.values()) < 0.01 and sim.processes.spilled < 0.01
     _, _, _, roll, pitch = _pose(sim, "pasta_package")
     assert abs(roll) < 0.2 and abs(pitch) < 0.2   # set upright again in the hand
+
+
+def test_the_pot_held_in_both_hands_is_drained_into_the_colander_in_the_sink(kb, sim):
+    colander, pot = sim.object_named("colander"), sim.object_named("cooking_pot")
+    p.resetBasePositionAndOrientation(colander.body, [1.4, 3.68, 0.76], [0, 0, 0, 1], physicsClientId=sim.client)
+    pot.content.update({"water": 1.7, "cooked_pasta": 0.5})
+    sim.step(120)
+    goal = "content_transfilled(some(entity,[type(cooking_pot)]),some(entity,[type(colander)]))"
+    result = Executive(sim, kb, Trace()).run(goal, 1, time_limit=sim.time + 200)
+    assert result.success, result.failure
+    assert colander.content.get("cooked_pasta", 0.0) == pytest.approx(0.5, abs=0.01)
+    assert sum(pot.content.values()) < 0.01          # the water ran through the colander
+    _, _, _, roll, pitch = _pose(sim, "cooking_pot")
+    assert abs(roll) < 0.2 and abs(pitch) < 0.2      # tipped back upright in both hands

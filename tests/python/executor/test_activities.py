@@ -1,0 +1,54 @@
+"""The paper's activities, run by the executive in the real simulator (about a minute each)."""
+from __future__ import annotations
+
+import math
+
+import pybullet as p
+import pytest
+
+from executor.bridge import KnowledgeBase
+from executor.executive import Executive
+from executor.trace import Trace
+from sim import FaultProfile, Sim
+
+# Alice sits at seat_south: the middle of the table's south edge is (2.5, 0.7); she faces
+# +y, so her right is +x. The cover layout of designators/locations.pl puts each thing
+# this far right of that point and into the table.
+ALICE_COVER = {"plate": (0.0, 0.16), "fork": (-0.23, 0.16), "knife": (0.23, 0.16), "cup": (0.17, 0.33)}
+TABLE_TOP = 0.74
+
+
+@pytest.fixture(scope="module")
+def kb() -> KnowledgeBase:
+    return KnowledgeBase()
+
+
+def _ground_truth(sim, name):
+    (x, y, z), orientation = p.getBasePositionAndOrientation(sim.object_named(name).body, physicsClientId=sim.client)
+    roll, pitch, _ = p.getEulerFromQuaternion(orientation)
+    return x, y, z, roll, pitch
+
+
+def test_the_table_is_set_for_alice(kb):
+    sim = Sim(seed=1, faults=FaultProfile.none())
+    try:
+        result = Executive(sim, kb, Trace()).run("set_the_table([alice])", 1, time_limit=600)
+        assert result.success, result.failure
+        sim.step(120)
+        things = {"plate": ("plate_white", "plate_green"), "fork": ("fork_1",), "knife": ("knife_1",),
+                  "cup": ("cup_red",)}   # alice prefers red
+        for kind, names in things.items():
+            lateral, inward = ALICE_COVER[kind]
+            target = (2.5 + lateral, 0.7 + inward)
+            placed = [n for n in names
+                      if math.dist(_ground_truth(sim, n)[:2], target) < 0.07
+                      and abs(_ground_truth(sim, n)[2] - TABLE_TOP) < 0.03]
+            assert len(placed) == 1, (kind, {n: _ground_truth(sim, n)[:3] for n in names})
+            _, _, _, roll, pitch = _ground_truth(sim, placed[0])
+            assert abs(roll) < 0.15 and abs(pitch) < 0.15, (kind, roll, pitch)
+        assert sim.part_position("cupboard_door") < 0.1
+        assert sim.part_position("drawer") < 0.02
+        assert sim.robot.state().idle == {"left": True, "right": True}
+        assert sum(1 for f in result.failures if not f["recovered"]) == 0
+    finally:
+        sim.close()
