@@ -24,7 +24,7 @@
 :- use_module(library(solution_sequences), [limit/2]).
 :- use_module(ontology, [class/1, functional_aspect/1, property_key/1, status_value/1]).
 :- use_module(beliefs, [belief_now/1, object_seen_at/2, object_moved_at/2,
-                        must_be_object/1, hand/1]).
+                        must_be_object/1, hand/1, hand_holding/2]).
 :- use_module(designators/entities, [entity_solution/2, entity_satisfies/2]).
 :- use_module(designators/locations, [location_solution/2]).
 :- reexport(designators/locations, [location_distance/3, cover_layout/3, cover_location/3]).
@@ -406,10 +406,10 @@ extended(Id, Kind, Props, More, NewId) :-
 %
 %   Object is what entity designator Id (or a designator it was extended from) was
 %   bound to, if the reference is still valid: the object was not said to have moved
-%   (object_moved/1) since the binding, and either the binding is younger than the
-%   validity window or, checked again, the object was perceived within the window and
-%   still satisfies the description (then the binding is renewed).  An invalid
-%   reference is dropped.
+%   (object_moved/1) since the binding, and either a hand holds it, or the binding is
+%   younger than the validity window, or, checked again, the object was perceived
+%   within the window and still satisfies the description (then the binding is
+%   renewed).  An invalid reference is dropped.
 %
 %   @error existence_error(designator, Id).
 
@@ -435,7 +435,7 @@ valid_reference(Id, Object, Bound) :-
     belief_now(Now),
     designator_validity(Window),
     desig_(Id, some(entity, Props)),
-    (   Now - Bound =< Window
+    (   ( Now - Bound =< Window ; hand_holding(_, Object) )   % the robot knows where
     ->  entity_satisfies(Object, Props)
     ;   object_seen_at(Object, Seen),
         Now - Seen =< Window,

@@ -2,6 +2,7 @@
           [ robot_parameter/2           % ?Name, ?Value
           ]).
 :- use_module(library(lists), [member/2]).
+:- use_module(library(apply), [exclude/3]).
 :- use_module(designators).
 :- use_module(designators/entities, [entity_radius/2]).
 :- use_module(designators/trajectories, [pre_grasp_point/5]).
@@ -62,6 +63,7 @@ robot_parameter(view_half_angle, 0.45).      % half the camera's 60 degree view,
 robot_parameter(pour_turn, 2.2).              % a wrist turn that tips a held container past pouring, rad
 robot_parameter(pour_opening_offset, 0.4).    % its opening comes down this many heights beside the hand
 robot_parameter(pour_above, 0.25).            % the hand above the bottom of the container poured into, m
+robot_parameter(pour_approach_back, 0.3).     % the held container rises this far short of the pour, m
 robot_parameter(pour_two_hand_short, 0.09).   % a two-hand pour: the middle held this far short of the target's, m
 robot_parameter(pour_two_hand_tilt, -1.95).   % both wrists pitched forward by this, rad
 robot_parameter(stir_aside, 0.25).            % the stirring hand drawn aside to let the camera look in, m
@@ -499,9 +501,22 @@ location_point(Location, Entity, Point) :-
     ;   throw_failure(location_occupied, _{location: Location, entity: Object})
     ).
 
+% The location designator extended with the thing to be put there, in place of the
+% thing it was extended with before (one designator may serve several put-downs).
 designator_solution_for(Location, Object, Point) :-
-    designator_extend(Location, [for(Object)], Extended),
-    designator_solution(Extended, Point), !.
+    (   atom(Location),
+        designator_current(Location, Current),
+        designator_description(Current, some(location, Props0)),
+        memberchk(for(Other), Props0),
+        Other \== Object
+    ->  exclude(for_property, Props0, Props),
+        designator_solution(some(location, [for(Object)|Props]), Point)
+    ;   designator_extend(Location, [for(Object)], Extended),
+        designator_solution(Extended, Point)
+    ),
+    !.
+
+for_property(for(_)).
 
 %!  location_free(+Point, +Entity) is semidet.
 %

@@ -18,6 +18,7 @@
 :- use_module('../beliefs', [objects_at/2, object_pose/2, object_type/2,
                              robot_base_pose/1, object_location/2]).
 :- use_module('../geometry', [geometric_property/2]).
+:- use_module('../devices', [device_switch_position/2]).
 :- use_module(entities, [entity_argument/2, place_argument/2, point_argument/2,
                          entity_radius/2]).
 
@@ -42,7 +43,7 @@ Solutions are `[X, Y, Z]` with Z the height of the surface the thing is put on; 
 come cheapest first: closest to `near/1`, else to the robot's base, else to the middle
 of the place.  A spot is free when no believed object lies within the sum of their
 radii, and it keeps clear of parts sunk into or standing on the surface (sink, hot
-plate).  If the place has no free spot at all, the designator throws
+plate) and of the devices' switches.  If the place has no free spot at all, the designator throws
 `plan_failure(location_occupied, Context)`.
 
     ?- location_solution([on(table)], P).
@@ -260,8 +261,8 @@ axis_values(Length, R, M, Step, Values) :-
         pairs_values(Pairs, Values)
     ).
 
-% Parts standing on or sunk into Surface (the sink, the hot plate) are no place to put
-% things on Surface.
+% Parts standing on or sunk into Surface (the sink, the hot plate) and the ground
+% around a device's switch are no place to put things on Surface.
 in_part_footprint(Surface, U, V) :-
     part_of(Part, Surface),
     (   supporting_surface(Part, _, _)
@@ -273,6 +274,12 @@ in_part_footprint(Surface, U, V) :-
     furniture_local(Part, X, Y, PU, PV),
     abs(PU) =< D/2 + 0.05,
     abs(PV) =< W/2 + 0.05,
+    !.
+in_part_footprint(Surface, U, V) :-          % the hand must get at a switch from above
+    part_of_star(Device, Surface),
+    device_switch_position(Device, [SX, SY, _]),
+    furniture_world(Surface, U, V, X, Y),
+    (X - SX)**2 + (Y - SY)**2 < 0.15**2,
     !.
 
 placed_radius(none, 0.05) :-

@@ -12,10 +12,11 @@
             stirring_circle/7,          % +Container, +Hand, -Pose, -Look, -Above, -Circle, -Aside
             holding_hand/2,             % +Entity, -Hand
             pouring_pose/6,             % +From, +To, +Hand, -Pose, -Above, -Turn
+            pouring_approach/3,         % +Pose, +Above, -Near
             two_hand_pouring_pose/3,    % +From, +To, -Pose
             two_hand_pouring_hands/7    % +From, +To, -Left, -Right, -Grasps, -Look, -Tilt
           ]).
-:- use_module(library(lists), [numlist/3]).
+:- use_module(library(lists), [member/2, numlist/3]).
 :- use_module(library(apply), [maplist/3]).
 :- use_module('../devices').
 :- use_module('../designators').
@@ -31,7 +32,14 @@
 full_fraction(0.6).
 press_depth(0.015).
 
-switch_hand(_Device, right).
+%   switch_hand(+Device, -Hand): the right hand, or the left when the right one holds
+%   something (the spoon, while the pasta cooks).
+switch_hand(_Device, Hand) :-
+    (   member(Hand, [right, left]),
+        hand_free(Hand)
+    ->  true
+    ;   Hand = right
+    ).
 
 %!  switch_press(+Device, +Hand, -Pose, -Above, -Pressed) is det.
 %
@@ -160,6 +168,17 @@ pouring_pose(From, To, Hand, [SX, SY, SYaw], [X, Y, Z], Turn) :-
     X is X0 - sin(SYaw)*Side,
     Y is Y0 + cos(SYaw)*Side,
     Z is Z0 + Above.
+
+%!  pouring_approach(+Pose, +Above, -Near) is det.
+%
+%   The point the hand rises to, in a straight line from where it carries a container,
+%   before it goes straight out over the other one: at the height of Above, nearer the
+%   base by pour_approach_back.
+
+pouring_approach([_, _, Yaw], [X, Y, Z], [NX, NY, Z]) :-
+    heuristics:robot_parameter(pour_approach_back, Back),
+    NX is X - cos(Yaw)*Back,
+    NY is Y - sin(Yaw)*Back.
 
 pour_turn(Hand, Turn) :-
     heuristics:robot_parameter(pour_turn, T),

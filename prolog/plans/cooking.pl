@@ -68,8 +68,9 @@ plans:plan(content_stirred_with(Container, Tool, Condition),
                                               achieve(hand_at_pose(Hand, Aside, top)),
                                               try_in_order([perceive(Container), seq([])]),
                                               achieve(hand_at_pose(Hand, Above, top)) ])) ]),
-                          achieve(hand_at_pose(Hand, Above, top)) ]),
-          description: "Stand at the container and stir with the tool in hand, round and round, until the condition holds; after each round the arm is drawn aside and the robot looks in (the arm hides the container while it stirs)."
+                          achieve(hand_at_pose(Hand, Above, top)),
+                          achieve(entity_retracted(Tool, Hand)) ]),
+          description: "Stand at the container and stir with the tool in hand, round and round, until the condition holds; after each round the arm is drawn aside and the robot looks in (the arm hides the container while it stirs); then the tool is carried beside the robot."
         }).
 
 plans:plan(content_transfilled(From0, To0),
@@ -90,14 +91,15 @@ plans:plan(content_poured(From, To),
           heuristics: [ holding_hand(From, Hand),
                         one_hand(Hand),
                         pouring_pose(From, To, Hand, Pose, Above, Turn),
+                        pouring_approach(Pose, Above, Near),
                         Back is -Turn ],
           subgoals: seq([ achieve(robot_at_pose(Pose)),
-                          achieve(hand_at_pose(Hand, Above, side)),
+                          achieve(hand_at_pose_via(Hand, Above, side, [Near])),
                           achieve(camera_looking_at(Above)),
                           achieve(wrist_turned_by(Hand, Turn)),
                           wait_for(believed(container_empty(From)), 10.0, location_unreachable),
                           achieve(wrist_turned_by(Hand, Back)) ]),
-          description: "Pour the content of a held container into another one: hold it beside the other's middle, watch it, tip it over until it is seen empty, set it upright."
+          description: "Pour the content of a held container into another one: bring it up and over in straight lines (upright: a planned path may tip it), hold it beside the other's middle, watch it, tip it over until it is seen empty, set it upright."
         }).
 
 plans:plan(content_poured(From, To),

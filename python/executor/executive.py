@@ -4,8 +4,9 @@ Each control tick reads the robot's state into the fluents and the beliefs, feed
 camera's percepts to the beliefs every ``percept_period`` seconds, steps the task tree
 once, then steps the physics. The robot's state reaches the beliefs when the knowledge
 base is next asked anything: what changed since it was last told is sent before the
-query, so that every query sees this tick's state and a tick without one costs no call. Nothing here reads the simulator's ground truth: the plans
-see the robot's own state and what it perceived.
+query, so that every query sees this tick's state and a tick without one costs no call.
+Nothing here reads the simulator's ground truth: the plans see the robot's own state and
+what it perceived.
 """
 from __future__ import annotations
 

@@ -22,13 +22,13 @@ def _timed(question: Question) -> Question:
     """Count the wall time of an outermost question in the simulator's `oracle_seconds`
     (the executive measures its own reasoning without the oracle's kinematics)."""
     @functools.wraps(question)
-    def ask(self: GeometryOracle, *args: Any) -> Any:
+    def ask(self: GeometryOracle, *args: Any, **kwargs: Any) -> Any:
         if self._asking:
-            return question(self, *args)
+            return question(self, *args, **kwargs)
         self._asking = True
         t0 = time.perf_counter()
         try:
-            return question(self, *args)
+            return question(self, *args, **kwargs)
         finally:
             self._asking = False
             self.sim.oracle_seconds += time.perf_counter() - t0

@@ -235,6 +235,28 @@ test(worktop_spot_avoids_sink_and_hot_plate, true(\+ member(P, Bad))) :-
     findall(Q, ( member(Q, Ps), Q = [X, _, _], ( abs(X - 1.4) < 0.25 ; abs(X - 2.7) < 0.15 ) ), Bad),
     !.
 
+test(worktop_spot_keeps_clear_of_switches, true(Near == [])) :-
+    kitchen,
+    findall(P, designator_solution(some(location, [on(worktop)]), P), Ps),
+    Ps = [_|_],
+    findall(S, devices:device_switch_position(_Device, S), Switches),
+    findall(P, ( member(P, Ps), P = [X, Y, _],
+                 member([SX, SY, _], Switches),
+                 (X - SX)**2 + (Y - SY)**2 < 0.15**2 ), Near).
+
+test(one_location_designator_for_two_put_downs, true(D >= 0.1)) :-
+    kitchen,
+    designator_create(some(location, [on(worktop)]), L),
+    designator_create(some(entity, [type(fork)]), Fork),
+    designator_bind(Fork, fork_1),
+    designator_create(some(entity, [type(cooking_pot)]), Pot),
+    designator_bind(Pot, cooking_pot_1),
+    heuristics:location_point(L, Pot, [PX, PY, PZ]),      % L extended with for(cooking_pot_1)
+    PZ1 is PZ + 0.07,
+    belief_objects:object_update(cooking_pot_1, cooking_pot, [PX, PY, PZ1, 0.0], 2.0, []),
+    heuristics:location_point(L, Fork, [X, Y, _]),        % not where the pot now stands
+    D is sqrt((X - PX)**2 + (Y - PY)**2).
+
 test(standing_for_table, true(L >= 3)) :-
     kitchen,
     findall(P, designator_solution(some(location, [standing_for(table)]), P), Ps),
