@@ -1,4 +1,4 @@
-"""The paper's activities, run by the executive in the real simulator (about a minute each)."""
+"""The paper's activities, run by the executive in the real simulator (one and three minutes)."""
 from __future__ import annotations
 
 import math
@@ -50,5 +50,25 @@ def test_the_table_is_set_for_alice(kb):
         assert sim.part_position("drawer") < 0.02
         assert sim.robot.state().idle == {"left": True, "right": True}
         assert sum(1 for f in result.failures if not f["recovered"]) == 0
+    finally:
+        sim.close()
+
+
+def test_pasta_is_boiled_and_drained_in_the_colander(kb):
+    sim = Sim(seed=1, faults=FaultProfile.none())
+    try:
+        result = Executive(sim, kb, Trace()).run("boil_pasta", 1, time_limit=2400)
+        assert result.success, result.failure
+        colander, pot = sim.object_named("colander"), sim.object_named("cooking_pot")
+        assert colander.content.get("cooked_pasta", 0.0) == pytest.approx(0.5, abs=0.01)
+        assert "pasta" not in colander.content and sum(pot.content.values()) < 0.1   # a splash stays
+        assert not sim.processes.is_on("hot_plate") and not sim.processes.is_on("tap")
+        x, y, z, _, _ = _ground_truth(sim, "colander")
+        assert 1.2 < x < 1.6 and 3.43 < y < 3.93           # still in the sink's basin
+        for name in ("cooking_pot", "pasta_package", "wooden_spoon"):
+            x, y, z, roll, pitch = _ground_truth(sim, name)
+            assert 0.8 < x < 3.2 and 3.38 < y < 3.98 and z > 0.89, name   # on the worktop
+            assert abs(roll) < 0.2 and abs(pitch) < 0.2, name
+        assert sim.robot.state().idle == {"left": True, "right": True}
     finally:
         sim.close()
