@@ -16,8 +16,7 @@ setup:
 	@bash scripts/setup_venv.sh
 
 run: setup
-	@$(RUN_ENV) $(PY) -m executor run entity_placed_at_location \
-	    --entity 'some(entity,[type(cup)])' --location 'some(location,[on(table)])' --seed 3
+	@$(RUN_ENV) $(PY) -m executor run 'set_the_table([alice])' --seed 1
 
 test: setup
 	@$(RUN_ENV) $(PY) scripts/run_tests.py

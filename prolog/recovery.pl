@@ -58,6 +58,10 @@ recovery_rule(entity_picked_up, location_unreachable, 2,
                          tell(object_moved(goal_arg(1))),
                          achieve(arms_idle),
                          achieve(entity_perceived(goal_arg(1)))]))).
+% The base ran into something its floor plan did not show (an arm in the way of a door,
+% an obstacle put down): back off a little and plan the drive again from there.
+recovery_rule(robot_at_pose, navigation_blocked, 1,
+              retry(seq([achieve(robot_backed_off(0.15))]))).
 recovery_rule(entity_put_down, location_occupied, 3, retry(seq([]))).
 recovery_rule(entity_unhanded, grip_failure, 2, retry(seq([]))).
 recovery_rule(entity_put_down, navigation_blocked, 2,

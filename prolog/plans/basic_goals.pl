@@ -15,6 +15,7 @@ plans:plan(robot_at_pose([X, Y, Yaw]),
     plan{ level: basic_goal,
           inputs: [pose-[X, Y, Yaw]],
           subgoals: perform(base_navigate, _{x: X, y: Y, yaw: Yaw}),
+          recover: [navigation_blocked],
           description: "Drive the base to a pose on a collision-free path."
         }).
 

@@ -11,6 +11,7 @@ from collections.abc import Callable, Sequence
 import numpy as np
 
 Config = np.ndarray
+ESCAPE = 0.2
 
 
 def _edge_free(a: Config, b: Config, valid: Callable[[Config], bool], resolution: float) -> bool:
@@ -58,11 +59,19 @@ def _extend(tree: _Tree, target: Config, valid: Callable[[Config], bool], step: 
 def rrt_connect(start: Sequence[float], goal: Sequence[float], lower: Sequence[float], upper: Sequence[float],
                 valid: Callable[[Config], bool], rng: np.random.Generator, max_iterations: int = 1500,
                 step: float = 0.3, resolution: float = 0.025) -> list[Config] | None:
-    """A collision-free joint path from start to goal, or None within max_iterations."""
+    """A collision-free joint path from start to goal, or None within max_iterations.
+
+    A start already in contact (an arm stopped against furniture after a failure) may be
+    left through configurations in contact, up to ESCAPE rad (any joint) from it."""
     qs, qg = np.asarray(start, float), np.asarray(goal, float)
     lo, hi = np.asarray(lower, float), np.asarray(upper, float)
     if not valid(qg):
         return None
+    if not valid(qs):
+        strict = valid
+
+        def valid(q: Config) -> bool:
+            return float(np.max(np.abs(q - qs))) <= ESCAPE or strict(q)
     if _edge_free(qs, qg, valid, resolution):
         return [qs, qg]
     a, b = _Tree(qs), _Tree(qg)
