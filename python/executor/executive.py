@@ -29,6 +29,7 @@ Q_PERCEPTS = "beliefs:belief_percepts(P, T, _Objects)"
 Q_BELIEVED = "executive:executive_believed(Q)"
 Q_CONNECT = "geometry:geometry_connect(O)"
 Q_DISCONNECT = "geometry:geometry_disconnect"
+Q_PERCEPT_PERIOD = "heuristics:robot_parameter(percept_period, P)"
 
 
 @dataclass
@@ -58,12 +59,14 @@ class Executive:
     """Runs goals on one simulator with one knowledge base."""
 
     def __init__(self, sim: Any, kb: KnowledgeBase, trace: Trace | None = None,
-                 steps_per_tick: int = 8, percept_period: float = 0.5) -> None:
+                 steps_per_tick: int = 8, percept_period: float | None = None) -> None:
         self.sim = sim
         self.kb = kb
         self.trace = trace if trace is not None else Trace()
         self.steps_per_tick = steps_per_tick
-        self.percept_period = percept_period
+        # The perception cycle the heuristics assume (a door's state seen within it).
+        self.percept_period = percept_period if percept_period is not None \
+            else float(kb.once(Q_PERCEPT_PERIOD)["P"])
         self.fluents = FluentRegistry(lambda q: kb.holds(Q_BELIEVED, {"Q": q}))
         self.interpreter = Interpreter(kb, sim.robot, self.fluents, self.perceive_now, lambda: self.odometer)
         self.odometer = {"base": 0.0, "turn": 0.0, "left": 0.0, "right": 0.0}
