@@ -20,7 +20,7 @@
 :- use_module(library(error), [must_be/2, domain_error/2, existence_error/2,
                                instantiation_error/1]).
 :- use_module(library(lists), [member/2, append/3]).
-:- use_module(library(apply), [maplist/2, maplist/3]).
+:- use_module(library(apply), [maplist/2, maplist/3, exclude/3]).
 :- use_module(library(solution_sequences), [limit/2]).
 :- use_module(ontology, [class/1, functional_aspect/1, property_key/1, status_value/1]).
 :- use_module(beliefs, [belief_now/1, object_seen_at/2, object_moved_at/2,
@@ -375,7 +375,9 @@ designator_bind(Id0, Object) :-
 %   NewId is a new designator with Id's properties and MoreProperties, equated with Id:
 %   from now on Id resolves through NewId.  A reference of Id is kept if its object
 %   satisfies the new properties.  When Id (as it resolves now) has every one of
-%   MoreProperties already, NewId is that designator and nothing is made.
+%   MoreProperties already, NewId is that designator and nothing is made.  A property
+%   that can hold once only (a location `for/1` one thing) replaces Id's own: one
+%   location designator serves one put-down after another.
 %
 %   @error existence_error(designator, Id); type_error(list, MoreProperties);
 %          as designator_check/1 for the new properties.
@@ -387,9 +389,19 @@ designator_extend(Id0, More, NewId) :-
     findall(P, ( member(P, More), \+ memberchk(P, Props) ), Added),
     (   Added == []
     ->  NewId = Id
-    ;   extended(Id, Kind, Props, Added, NewId)
+    ;   exclude(replaced_by(Added), Props, Kept),
+        extended(Id, Kind, Kept, Added, NewId)
     ).
 :- det(designator_extend/3).
+
+% Single-valued properties: a new value replaces the old one.
+single_valued(for(_)).
+
+replaced_by(Added, P) :-
+    single_valued(P),
+    functor(P, Name, Arity),
+    functor(Q, Name, Arity),
+    memberchk(Q, Added).
 
 extended(Id, Kind, Props, More, NewId) :-
     append(Props, More, NewProps),

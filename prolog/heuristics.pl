@@ -2,7 +2,6 @@
           [ robot_parameter/2           % ?Name, ?Value
           ]).
 :- use_module(library(lists), [member/2]).
-:- use_module(library(apply), [exclude/3]).
 :- use_module(designators).
 :- use_module(designators/entities, [entity_radius/2]).
 :- use_module(designators/trajectories, [pre_grasp_point/5]).
@@ -203,6 +202,11 @@ entity_in_hand(Entity, Hand) :-
     ;   hand_holding(Hand, Object)
     ).
 
+%   held_with(+Object, -Hand): the hand that holds Object, `both` when both do.
+held_with(Object, Hand) :-
+    hand_holding(H, Object), !,
+    (   hand_holding(left, Object), hand_holding(right, Object) -> Hand = both ; Hand = H ).
+
 entity_container(Entity, Container) :-
     entity_object(Entity, Object),
     (   object_location(Object, in(C)), container_part(C, _)
@@ -284,11 +288,9 @@ hand_can_grip(Hand, Object) :-
 %   lie closest together, so that the robot drives least between them.
 
 carry_hand(Entity, _Location, Hand) :-
-    entity_in_hand(Entity, both), !,
-    Hand = both.
-carry_hand(Entity, _Location, Hand) :-
-    entity_in_hand(Entity, H), !,           % already held (poured from): carried on
-    Hand = H.
+    atom(Entity),
+    designator_reference(Entity, Object),
+    held_with(Object, Hand), !.             % already held (poured from): carried on
 carry_hand(Entity, Location, Hand) :-
     entity_object(Entity, Object),
     findall(H, designator_solution(some(hand, [hand_free, gripable_with(Object)]), H), Hands0),
@@ -501,22 +503,9 @@ location_point(Location, Entity, Point) :-
     ;   throw_failure(location_occupied, _{location: Location, entity: Object})
     ).
 
-% The location designator extended with the thing to be put there, in place of the
-% thing it was extended with before (one designator may serve several put-downs).
 designator_solution_for(Location, Object, Point) :-
-    (   atom(Location),
-        designator_current(Location, Current),
-        designator_description(Current, some(location, Props0)),
-        memberchk(for(Other), Props0),
-        Other \== Object
-    ->  exclude(for_property, Props0, Props),
-        designator_solution(some(location, [for(Object)|Props]), Point)
-    ;   designator_extend(Location, [for(Object)], Extended),
-        designator_solution(Extended, Point)
-    ),
-    !.
-
-for_property(for(_)).
+    designator_extend(Location, [for(Object)], Extended),
+    designator_solution(Extended, Point), !.
 
 %!  location_free(+Point, +Entity) is semidet.
 %

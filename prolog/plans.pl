@@ -32,8 +32,10 @@ Control structures in Body: seq/1, par/1, pursue/1, try_in_order/1,
 with_failure_handling/2, monitor/3 (Condition, FailureKind, Body), achieve/1,
 perform/2 (a basic goal of the robot interface and its parameter dict), perceive/1,
 wait_for/1, wait_for/3 (Condition, Timeout, FailureKind), whenever/2, loop/1 (the body
-again and again, inside a pursue/1), tell/1 (a belief update), and for_each(Generator, Step) and try_each(Generator, Step), a seq/1 or a
-try_in_order/1 of Step for each solution of the heuristic Generator. A new plan is a new clause of plan/2: the executive interprets it as data.
+again and again, inside a pursue/1), tell/1 (a belief update), and for_each(Generator,
+Step) and try_each(Generator, Step), a seq/1 or a try_in_order/1 of Step for each
+solution of the heuristic Generator. A new plan is a new clause of plan/2: the
+executive interprets it as data.
 
     ?- subgoal_of(entity_picked_up, S).
     S = enclosing_entity_opened ;

@@ -22,7 +22,7 @@
 :- use_module('../designators').
 :- use_module('../beliefs').
 :- use_module('../ontology', [object_property/3]).
-:- use_module(grasping, [held_grasp/3]).
+:- use_module(grasping, [held_grasp/3, hands_shifted/5]).
 
 /** <module> Heuristics of the cooking plans: switches, water, stirring, pouring
 
@@ -141,8 +141,8 @@ circle_point(X, Y, Z, R, I, [PX, PY, Z]) :-
 
 holding_hand(Entity, Hand) :-
     (   entity_object_now(Entity, Object),
-        hand_holding(H, Object)
-    ->  (   hand_holding(left, Object), hand_holding(right, Object) -> Hand = both ; Hand = H )
+        heuristics:held_with(Object, H)
+    ->  Hand = H
     ;   heuristics:throw_failure(entity_lost, _{entity: Entity})
     ).
 
@@ -228,13 +228,9 @@ two_hand_pouring_hands(From, To, Left, Right, Grasps, [CX, CY, LZ], Tilt) :-
     robot_base_pose([_, _, Yaw]),
     entity_object_now(From, Held),
     held_grasp(Held, both, Grasps),
-    object_pose(Held, [OX, OY, _|_]),
-    heuristics:hand_position(left, [LX0, LY0, LZ]),
-    heuristics:hand_position(right, [RX0, RY0, RZ]),
     heuristics:robot_parameter(pour_two_hand_short, Short),
     heuristics:robot_parameter(pour_two_hand_tilt, Tilt),
     CX is X0 - cos(Yaw)*Short,
     CY is Y0 - sin(Yaw)*Short,
-    LX is LX0 - OX + CX, LY is LY0 - OY + CY,
-    RX is RX0 - OX + CX, RY is RY0 - OY + CY,
-    Left = [LX, LY, LZ], Right = [RX, RY, RZ].
+    hands_shifted(Held, [CX, CY], 0.0, Left, Right),
+    Left = [_, _, LZ].

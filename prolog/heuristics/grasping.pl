@@ -3,6 +3,7 @@
             two_hand_grip/6,            % +Entity, -LeftApproach, -RightApproach, -LeftGrip, -RightGrip, -Grasps
             lift_position/4,            % +Entity, +Hand, -Position, -Grasp
             held_grasp/3,               % +Object, +Hand, -Grasp
+            hands_shifted/5,            % +Object, +[X, Y], +DZ, -Left, -Right
             two_hand_lift/4,            % +Entity, -Left, -Right, -Grasps
             retract_points/5,           % +Entity, +Hand, -Out, -Carry, -Grasp
             drop_trajectory/6,          % +Entity, +Hand, +Point, -Approach, -Put, -Grasp
@@ -258,7 +259,8 @@ depth_inside_furniture(XY, Depth) :-
 %
 %   Putting the entity down at Point (its bottom centre): the hand where the entity's
 %   centre comes over Point (offset as it holds the entity), at the grip height and the
-%   drop clearance above it, approached from the drop approach height above that, with the held grasp.
+%   drop clearance above it, approached from the drop approach height above that, with
+%   the held grasp.
 
 drop_trajectory(Entity, Hand, [X, Y, Z], [HX, HY, ZA], [HX, HY, ZP], Grasp) :-
     heuristics:entity_object(Entity, Object),
@@ -282,19 +284,30 @@ drop_trajectory(Entity, Hand, [X, Y, Z], [HX, HY, ZA], [HX, HY, ZP], Grasp) :-
 %
 %   @throws plan_failure(hand_unavailable, Context) if a hand's position is unknown.
 
-two_hand_drop(Entity, [X, Y, Z], LA, RA, L, R, Grasps) :-
+two_hand_drop(Entity, [X, Y, Z], [LX, LY, LZA], [RX, RY, RZA], L, R, Grasps) :-
     heuristics:entity_object(Entity, Object),
     held_grasp(Object, both, Grasps),
-    heuristics:hand_position(left, [LX0, LY0, LZ0]),
-    heuristics:hand_position(right, [RX0, RY0, RZ0]),
-    object_pose(Object, [OX, OY, OZ|_]),
+    object_pose(Object, [_, _, OZ|_]),
     object_height(Object, H),
     heuristics:robot_parameter(approach_height, AH),
     DZ is Z + H/2 - OZ,
+    hands_shifted(Object, [X, Y], DZ, L, R),
+    L = [LX, LY, LZ], R = [RX, RY, RZ],
+    LZA is LZ + AH, RZA is RZ + AH.
+
+%!  hands_shifted(+Object, +[X, Y], +DZ, -Left, -Right) is det.
+%
+%   Both hands, holding Object between them, moved by the offset that brings its centre
+%   (which follows the hands) over (X, Y), and DZ up.
+%
+%   @throws plan_failure(hand_unavailable, Context) if a hand's position is unknown.
+
+hands_shifted(Object, [X, Y], DZ, [LX, LY, LZ], [RX, RY, RZ]) :-
+    heuristics:hand_position(left, [LX0, LY0, LZ0]),
+    heuristics:hand_position(right, [RX0, RY0, RZ0]),
+    object_pose(Object, [OX, OY|_]),
     LX is LX0 - OX + X, LY is LY0 - OY + Y, LZ is LZ0 + DZ,
-    RX is RX0 - OX + X, RY is RY0 - OY + Y, RZ is RZ0 + DZ,
-    LZA is LZ + AH, RZA is RZ + AH,
-    L = [LX, LY, LZ], R = [RX, RY, RZ], LA = [LX, LY, LZA], RA = [RX, RY, RZA].
+    RX is RX0 - OX + X, RY is RY0 - OY + Y, RZ is RZ0 + DZ.
 
 %!  retreat_position(+Hand, +Entity, -Position, -Grasp) is det.
 %

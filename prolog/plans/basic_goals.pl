@@ -122,18 +122,11 @@ plans:plan(arm_wrist_turned(Hand, Angle),
           description: "Turn the wrist of one arm."
         }).
 
-plans:plan(arm_wrist_turned_by(Hand, Turn),
+plans:plan(arm_wrist_turned_by(Hand, Joint, Turn),
     plan{ level: basic_goal,
-          inputs: [hand-Hand, turn-Turn],
-          subgoals: perform(wrist_turn, _{arm: Hand, by: Turn}),
-          description: "Turn the wrist of one arm by an angle from where it is."
-        }).
-
-plans:plan(arm_wrist_pitched_by(Hand, Turn),
-    plan{ level: basic_goal,
-          inputs: [hand-Hand, turn-Turn],
-          subgoals: perform(wrist_turn, _{arm: Hand, by: Turn, joint: pitch}),
-          description: "Pitch the wrist of one arm, or of both together, by an angle from where it is."
+          inputs: [hand-Hand, joint-Joint, turn-Turn],
+          subgoals: perform(wrist_turn, _{arm: Hand, joint: Joint, by: Turn}),
+          description: "Turn a wrist joint (roll or pitch) of one arm, or of both together, by an angle from where it is."
         }).
 
 plans:plan(arm_at_idle_pose(Hand),

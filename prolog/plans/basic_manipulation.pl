@@ -37,18 +37,11 @@ plans:plan(wrist_turned(Hand, Angle),
           description: "Turn the wrist, with what the hand holds."
         }).
 
-plans:plan(wrist_turned_by(Hand, Turn),
+plans:plan(wrist_turned_by(Hand, Joint, Turn),
     plan{ level: basic_manipulation,
-          inputs: [hand-Hand, turn-Turn],
-          subgoals: achieve(arm_wrist_turned_by(Hand, Turn)),
-          description: "Turn the wrist by an angle, with what the hand holds (tip it over, set it upright)."
-        }).
-
-plans:plan(wrist_pitched_by(Hand, Turn),
-    plan{ level: basic_manipulation,
-          inputs: [hand-Hand, turn-Turn],
-          subgoals: achieve(arm_wrist_pitched_by(Hand, Turn)),
-          description: "Pitch the wrist (both wrists, for a thing held in both hands) by an angle: tip what the hands hold forward or back."
+          inputs: [hand-Hand, joint-Joint, turn-Turn],
+          subgoals: achieve(arm_wrist_turned_by(Hand, Joint, Turn)),
+          description: "Turn the wrist by an angle with what the hand holds: its roll tips a thing held from the side over, its pitch (both wrists, for a thing held in both hands) tips it forward."
         }).
 
 plans:plan(empty_grippers_opened,

@@ -96,9 +96,9 @@ plans:plan(content_poured(From, To),
           subgoals: seq([ achieve(robot_at_pose(Pose)),
                           achieve(hand_at_pose_via(Hand, Above, side, [Near])),
                           achieve(camera_looking_at(Above)),
-                          achieve(wrist_turned_by(Hand, Turn)),
+                          achieve(wrist_turned_by(Hand, roll, Turn)),
                           wait_for(believed(container_empty(From)), 10.0, location_unreachable),
-                          achieve(wrist_turned_by(Hand, Back)) ]),
+                          achieve(wrist_turned_by(Hand, roll, Back)) ]),
           description: "Pour the content of a held container into another one: bring it up and over in straight lines (upright: a planned path may tip it), hold it beside the other's middle, watch it, tip it over until it is seen empty, set it upright."
         }).
 
@@ -119,9 +119,9 @@ plans:plan(content_tipped_into(From, To),
                         Back is -Tilt ],
           subgoals: seq([ achieve(hands_at_pose_straight(Left, Right, Grasps)),
                           achieve(camera_looking_at(Look)),
-                          achieve(wrist_pitched_by(both, Tilt)),
+                          achieve(wrist_turned_by(both, pitch, Tilt)),
                           wait_for(believed(container_empty(From)), 15.0, location_unreachable),
-                          achieve(wrist_pitched_by(both, Back)) ]),
+                          achieve(wrist_turned_by(both, pitch, Back)) ]),
           description: "Hold a container held in both hands just short of another's middle, tip it forward with both wrists until it is seen empty, tip it back."
         }).
 

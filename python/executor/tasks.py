@@ -366,7 +366,6 @@ class Whenever(Task):
             self.body = None
 
 
-
 class Loop(Task):
     """Runs ``body`` again each time it succeeds; fails when it fails. Never ends by
     itself, so it lives inside a ``pursue`` (stir until the water boils)."""

@@ -3,12 +3,12 @@ from __future__ import annotations
 
 import math
 
-import pybullet as p
 import pytest
 
 from executor.bridge import KnowledgeBase
 from executor.executive import Executive
 from executor.trace import Trace
+from ground_truth import pose
 from sim import FaultProfile, Sim
 
 # Alice sits at seat_south: the middle of the table's south edge is (2.5, 0.7); she faces
@@ -23,12 +23,6 @@ def kb() -> KnowledgeBase:
     return KnowledgeBase()
 
 
-def _ground_truth(sim, name):
-    (x, y, z), orientation = p.getBasePositionAndOrientation(sim.object_named(name).body, physicsClientId=sim.client)
-    roll, pitch, _ = p.getEulerFromQuaternion(orientation)
-    return x, y, z, roll, pitch
-
-
 def test_the_table_is_set_for_alice(kb):
     sim = Sim(seed=1, faults=FaultProfile.none())
     try:
@@ -40,11 +34,11 @@ def test_the_table_is_set_for_alice(kb):
         for kind, names in things.items():
             lateral, inward = ALICE_COVER[kind]
             target = (2.5 + lateral, 0.7 + inward)
-            placed = [n for n in names
-                      if math.dist(_ground_truth(sim, n)[:2], target) < 0.07
-                      and abs(_ground_truth(sim, n)[2] - TABLE_TOP) < 0.03]
-            assert len(placed) == 1, (kind, {n: _ground_truth(sim, n)[:3] for n in names})
-            _, _, _, roll, pitch = _ground_truth(sim, placed[0])
+            poses = {n: pose(sim, n) for n in names}
+            placed = [n for n, (x, y, z, _, _) in poses.items()
+                      if math.dist((x, y), target) < 0.07 and abs(z - TABLE_TOP) < 0.03]
+            assert len(placed) == 1, (kind, {n: q[:3] for n, q in poses.items()})
+            _, _, _, roll, pitch = poses[placed[0]]
             assert abs(roll) < 0.15 and abs(pitch) < 0.15, (kind, roll, pitch)
         assert sim.part_position("cupboard_door") < 0.1
         assert sim.part_position("drawer") < 0.02
@@ -63,10 +57,10 @@ def test_pasta_is_boiled_and_drained_in_the_colander(kb):
         assert colander.content.get("cooked_pasta", 0.0) == pytest.approx(0.5, abs=0.01)
         assert "pasta" not in colander.content and sum(pot.content.values()) < 0.1   # a splash stays
         assert not sim.processes.is_on("hot_plate") and not sim.processes.is_on("tap")
-        x, y, z, _, _ = _ground_truth(sim, "colander")
+        x, y, z, _, _ = pose(sim, "colander")
         assert 1.2 < x < 1.6 and 3.43 < y < 3.93           # still in the sink's basin
         for name in ("cooking_pot", "pasta_package", "wooden_spoon"):
-            x, y, z, roll, pitch = _ground_truth(sim, name)
+            x, y, z, roll, pitch = pose(sim, name)
             assert 0.8 < x < 3.2 and 3.38 < y < 3.98 and z > 0.89, name   # on the worktop
             assert abs(roll) < 0.2 and abs(pitch) < 0.2, name
         assert sim.robot.state().idle == {"left": True, "right": True}

@@ -8,6 +8,7 @@ from executor.bridge import KnowledgeBase
 from executor.executive import Executive
 from executor.statistics import execution_statistics
 from executor.trace import Trace
+from ground_truth import pose
 from sim import FaultProfile, Sim
 
 
@@ -21,13 +22,6 @@ def sim():
     world = Sim(seed=1, faults=FaultProfile.none())
     yield world
     world.close()
-
-
-def _pose(sim, name):
-    """Ground truth of an object's pose, for checking a result (x, y, z, roll, pitch)."""
-    (x, y, z), orientation = p.getBasePositionAndOrientation(sim.object_named(name).body, physicsClientId=sim.client)
-    roll, pitch, _ = p.getEulerFromQuaternion(orientation)
-    return x, y, z, roll, pitch
 
 
 def test_switching_the_hot_plate_on_and_off(kb, sim):
@@ -58,7 +52,7 @@ def test_the_pot_is_carried_with_both_hands_onto_the_hot_plate(kb, sim):
     result = Executive(sim, kb, Trace()).run(goal, 1, time_limit=200)
     assert result.success, result.failure
     sim.step(120)
-    x, y, z, roll, pitch = _pose(sim, "cooking_pot")
+    x, y, z, roll, pitch = pose(sim, "cooking_pot")
     assert abs(x - 2.7) < 0.08 and abs(y - 3.68) < 0.08 and abs(z - 0.92) < 0.02
     assert abs(roll) < 0.05 and abs(pitch) < 0.05
     assert sim.robot.state().idle == {"left": True, "right": True}
@@ -78,7 +72,7 @@ def test_the_colander_is_gripped_at_its_rim_and_put_into_the_sink(kb, sim):
     result = Executive(sim, kb, Trace()).run(goal, 1, time_limit=200)
     assert result.success, result.failure
     sim.step(120)
-    x, y, z, roll, pitch = _pose(sim, "colander")
+    x, y, z, roll, pitch = pose(sim, "colander")
     # the sink's basin: [1.2, 1.6] x [3.43, 3.93], its floor at 0.75
     assert 1.2 < x < 1.6 and 3.43 < y < 3.93 and abs(z - 0.75) < 0.02
     assert abs(roll) < 0.1 and abs(pitch) < 0.1
@@ -90,11 +84,10 @@ def test_a_plate_is_taken_from_under_the_cupboards_board_and_put_on_the_table(kb
     result = Executive(sim, kb, Trace()).run(goal, 1, time_limit=300)
     assert result.success, result.failure
     sim.step(120)
-    poses = {name: _pose(sim, name) for name in ("plate_white", "plate_green")}
+    poses = {name: pose(sim, name) for name in ("plate_white", "plate_green")}
     on_table = [name for name, (_, _, z, roll, _) in poses.items() if abs(z - 0.74) < 0.02 and abs(roll) < 0.1]
     assert len(on_table) == 1
     assert sim.part_position("cupboard_door") < 0.1
-
 
 
 def test_the_pasta_is_poured_from_its_package_into_the_pot(kb, sim):
@@ -104,7 +97,7 @@ def test_the_pasta_is_poured_from_its_package_into_the_pot(kb, sim):
     pot, package = sim.object_named("cooking_pot"), sim.object_named("pasta_package")
     assert pot.content.get("pasta", 0.0) == pytest.approx(0.5, abs=0.01)
     assert sum(package.content.values()) < 0.01 and sim.processes.spilled < 0.01
-    _, _, _, roll, pitch = _pose(sim, "pasta_package")
+    _, _, _, roll, pitch = pose(sim, "pasta_package")
     assert abs(roll) < 0.2 and abs(pitch) < 0.2   # set upright again in the hand
 
 
@@ -118,5 +111,5 @@ def test_the_pot_held_in_both_hands_is_drained_into_the_colander_in_the_sink(kb,
     assert result.success, result.failure
     assert colander.content.get("cooked_pasta", 0.0) == pytest.approx(0.5, abs=0.01)
     assert sum(pot.content.values()) < 0.01          # the water ran through the colander
-    _, _, _, roll, pitch = _pose(sim, "cooking_pot")
+    _, _, _, roll, pitch = pose(sim, "cooking_pot")
     assert abs(roll) < 0.2 and abs(pitch) < 0.2      # tipped back upright in both hands
