@@ -15,12 +15,13 @@ import time as wallclock
 from dataclasses import dataclass, field
 from typing import Any
 
+from .accounting import ended_by, failure_kinds, failure_summary
 from .bridge import KnowledgeBase
 from .conditions import FluentRegistry
 from .interpreter import Interpreter
 from .statistics import execution_statistics
 from .tasks import Context, Task, TaskStatus
-from .trace import Trace, TraceEvent
+from .trace import Trace
 
 Q_RESET = "executive:executive_reset"
 Q_CHECK = "plans:plan_check"
@@ -31,10 +32,19 @@ Q_CONNECT = "geometry:geometry_connect(O)"
 Q_DISCONNECT = "geometry:geometry_disconnect"
 Q_PERCEPT_PERIOD = "heuristics:robot_parameter(percept_period, P)"
 
+# The base turns on the spot while it rotates and translates slower than 5 mm/s: the
+# kinematic base holds x and y exactly while it turns in place, and even the first tick
+# of a drive from rest (0.8 m/s^2) moves it faster than that.
+IN_PLACE_SPEED = 0.005      # m/s
+TURN_MIN_RATE = 0.01        # rad/s: slower rotation is rounding of the pose
 
-@dataclass
+
+@dataclass(frozen=True)
 class RunResult:
-    """The outcome of one run of a goal."""
+    """The outcome of one run of a goal. ``verified`` is the simulator's ground-truth
+    check of the goal after the run (None where there is none); ``odometry`` how far the
+    base drove (m), turned on the spot and turned in all (degrees), and the hands moved
+    (m)."""
 
     goal: str
     seed: int
@@ -47,12 +57,17 @@ class RunResult:
     failures: list[dict[str, Any]] = field(default_factory=list)
     injected_faults: list[dict[str, Any]] = field(default_factory=list)
     statistics: dict[str, dict[str, Any]] = field(default_factory=dict)
+    odometry: dict[str, float] = field(default_factory=dict)
+    verified: bool | None = None
 
     def summary(self) -> dict[str, Any]:
         return {"goal": self.goal, "seed": self.seed, "success": self.success,
+                "verified": self.verified,
                 "sim_time_s": round(self.sim_time_s, 3), "wall_time_s": round(self.wall_time_s, 3),
                 "failures": self.failures, "injected_faults": self.injected_faults,
-                "final_failure": self.failure, "statistics": self.statistics}
+                "final_failure": self.failure, "failure_kinds": failure_kinds(self.failures),
+                "ended_by": ended_by(self.success, self.failure),
+                "statistics": self.statistics, "odometry": self.odometry}
 
 
 class Executive:
@@ -69,7 +84,11 @@ class Executive:
             else float(kb.once(Q_PERCEPT_PERIOD)["P"])
         self.fluents = FluentRegistry(lambda q: kb.holds(Q_BELIEVED, {"Q": q}))
         self.interpreter = Interpreter(kb, sim.robot, self.fluents, self.perceive_now, lambda: self.odometer)
-        self.odometer = {"base": 0.0, "turn": 0.0, "left": 0.0, "right": 0.0}
+        # Distances the robot's own state shows: the base's translation (m), its
+        # rotation on the spot and all its rotation, on the spot or while driving (rad),
+        # the hands' paths (m). A turn on the spot is also traced, from start to end.
+        self.odometer = {"base": 0.0, "turn": 0.0, "rotation": 0.0, "left": 0.0, "right": 0.0}
+        self._turn: tuple[float, float] | None = None   # (start, angle so far) of a turn
         self._next_percept = 0.0
         self._last_state: dict[str, Any] = {}
         self._untold: dict[str, Any] = {}   # robot state the beliefs have not heard yet
@@ -116,10 +135,28 @@ class Executive:
         if not last:
             return
         (x0, y0, a0), (x1, y1, a1) = last["base"], current["base"]
-        self.odometer["base"] += math.hypot(x1 - x0, y1 - y0)
-        self.odometer["turn"] += abs(math.atan2(math.sin(a1 - a0), math.cos(a1 - a0)))
+        dt = current["time"] - last["time"]
+        driven = math.hypot(x1 - x0, y1 - y0)
+        rotated = abs(math.atan2(math.sin(a1 - a0), math.cos(a1 - a0)))
+        self.odometer["base"] += driven
+        self.odometer["rotation"] += rotated
         for arm in ("left", "right"):
             self.odometer[arm] += math.dist(last["hand_positions"][arm], current["hand_positions"][arm])
+        if dt <= 0:
+            return
+        if driven < IN_PLACE_SPEED * dt and rotated > TURN_MIN_RATE * dt:
+            self.odometer["turn"] += rotated
+            start, angle = self._turn if self._turn is not None else (last["time"], 0.0)
+            self._turn = (start, angle + rotated)
+        else:
+            self._end_turn(last["time"])
+
+    def _end_turn(self, time: float) -> None:
+        """Trace the turn on the spot that ended at ``time``, if one was under way."""
+        if self._turn is not None:
+            start, angle = self._turn
+            self._turn = None
+            self.trace.emit("turn", 0, time, since=round(start, 6), angle=round(angle, 6))
 
     def run(self, goal: str, seed: int, time_limit: float = 1800.0, measure_ticks: bool = False) -> RunResult:
         """Achieve ``goal`` (a goal term as text); returns when it ended or the simulated
@@ -129,6 +166,7 @@ class Executive:
         self._last_state = {}
         self._untold = {}
         self.odometer.update({k: 0.0 for k in self.odometer})
+        self._turn = None
         self.interpreter.failures_reported = 0
         self.tick_seconds.clear()
         first_event = len(self.trace.events)
@@ -165,6 +203,7 @@ class Executive:
                 ticks += 1
         finally:
             self.kb.before_query = None
+            self._end_turn(self._last_state.get("time", self.sim.time))
             self._tell_robot_state()
             self.kb.once(Q_DISCONNECT)
         wall = wallclock.perf_counter() - wall0
@@ -176,9 +215,12 @@ class Executive:
                          failures=failure_summary(events),
                          injected_faults=[{"kind": f.kind, "time": round(f.time, 3), "detail": f.detail}
                                           for f in self.sim.injected_faults() if f.time >= started],
-                         statistics={name: {"duration_s": round(s.duration_s, 3), "count": s.count,
-                                            "sum": round(s.total, 3), "unit": s.unit}
-                                     for name, s in execution_statistics(events).items()})
+                         statistics={name: s.as_dict() for name, s in execution_statistics(events).items()},
+                         odometry={"base_m": round(self.odometer["base"], 3),
+                                   "turn_deg": round(math.degrees(self.odometer["turn"]), 3),
+                                   "rotation_deg": round(math.degrees(self.odometer["rotation"]), 3),
+                                   "left_m": round(self.odometer["left"], 3),
+                                   "right_m": round(self.odometer["right"], 3)})
 
 
 def robot_state_dict(state: Any) -> dict[str, Any]:
@@ -192,19 +234,3 @@ def robot_state_dict(state: Any) -> dict[str, Any]:
             "wrist": {arm: round(joints[-1], 4) for arm, joints in state.joints.items()},
             "touch": {hand: list(t) for hand, t in state.touch.items()},
             "wet": dict(state.wet)}
-
-
-def failure_summary(events: list[TraceEvent]) -> list[dict[str, Any]]:
-    """Each failure that reached a plan's recover slot or a choice of alternatives, once,
-    with whether it was recovered (a handler on its way up retried, returned or took the
-    next alternative, and that task succeeded)."""
-    ends = {e.task: e.data.get("status") for e in events if e.event == "end"}
-    seen: dict[tuple[str, float, str], dict[str, Any]] = {}
-    for event in (e for e in events if e.event == "recover"):
-        origin = event.data.get("origin", {})
-        key = (event.data["failure"], origin.get("time", event.time), origin.get("goal", ""))
-        entry = seen.setdefault(key, {"kind": key[0], "goal": key[2], "time": round(key[1], 3),
-                                      "recovered": False})
-        if event.data["decision"] in ("retry", "return", "next") and ends.get(event.task) == "succeeded":
-            entry["recovered"] = True
-    return list(seen.values())
