@@ -11,7 +11,9 @@
             executive_reset/0,
             executive_query/3,          % +QueryText, +Limit, -Solutions
             term_text/2,                % +Term, -Text
-            plan_dict/2                 % +PlanTerm, -Dict
+            plan_dict/2,                % +PlanTerm, -Dict
+            executive_goal_known/1,     % +GoalText
+            executive_plan_slots/2      % +GoalText, -Plans
           ]).
 :- use_module(library(error), [must_be/2, domain_error/2, existence_error/2, type_error/2]).
 :- use_module(library(apply), [maplist/3]).
@@ -357,3 +359,102 @@ json_value(T, S) :- term_text(T, S).
 
 term_text(Term, Text) :-
     goal_text(Term, Text).
+
+
+                 /*******************************
+                 *      PLANS FOR READING       *
+                 *******************************/
+
+:- use_module(library(lists), [nth1/3]).
+:- use_module(library(pairs), [pairs_keys_values/3]).
+:- use_module(library(pprint), [print_term/2]).
+
+%!  executive_goal_known(+GoalText) is semidet.
+%
+%   GoalText reads as a goal that a plan of the library achieves.
+%
+%   @error syntax_error(_) if GoalText does not parse.
+
+executive_goal_known(Text) :-
+    goal_term(Text, Goal),
+    callable(Goal),
+    \+ \+ clause(plans:plan(Goal, _), true).
+
+%!  executive_plan_slots(+GoalText, -Plans:list(dict)) is det.
+%
+%   The plans for a goal given by name (every plan of goals of that name) or as a term
+%   (the plans whose head unifies with it), in the library's order, each a dict of the
+%   slots of the paper's Figure 3 as readable text: goal, level, inputs, heuristics,
+%   prepare, subgoals (pretty printed over several lines), cleanup, monitor, recover and
+%   description. Variables read by the names of the inputs they stand for.
+%
+%       ?- executive_plan_slots("cover_placed", [P]), get_dict(goal, P, G).
+%       G = "cover_placed(Person, Type)".
+%
+%   @error syntax_error(_) if GoalText does not parse.
+
+executive_plan_slots(Text, Plans) :-
+    goal_term(Text, Goal0),
+    must_be(callable, Goal0),
+    (   atom(Goal0) -> Name = Goal0 ; functor(Goal0, Name, _) ),
+    findall(Index-(Goal-Slots),
+            ( nth_plan_clause(Name, Index, Goal, Slots),
+              ( atom(Goal0) -> true ; Goal = Goal0 ) ),
+            Clauses),
+    maplist(plan_slot_texts(Name), Clauses, Plans).
+
+nth_plan_clause(Name, Index, Goal, Slots) :-
+    findall(G-S, ( clause(plans:plan(G, S), true), functor(G, Name, _) ), Clauses),
+    nth1(Index, Clauses, Goal-Slots).
+
+plan_slot_texts(Name, Index-(Goal-Slots), Dict) :-
+    Keys = [level, description, inputs, heuristics, prepare, subgoals, cleanup, monitor,
+            recover],
+    maplist(plan_slot_value(Name, Index, Slots), Keys, Values),
+    pairs_keys_values(Pairs0, Keys, Values),
+    name_inputs(Pairs0),
+    numbervars(Goal-Pairs0, 0, _, [singletons(true)]),
+    goal_text_readable(Goal, GoalText),
+    maplist(slot_text, Pairs0, Pairs),
+    dict_pairs(Dict, _, [goal-GoalText|Pairs]).
+
+%   A slot of the Index-th plan of Name: from the clause itself where it is written
+%   (sharing the goal's variables), else as plan_slot/3 gives it (defaults, and the
+%   monitor and recover slots, which it derives).
+plan_slot_value(Name, Index, Slots, Key, Value) :-
+    (   \+ memberchk(Key, [monitor, recover]),
+        get_dict(Key, Slots, Value0)
+    ->  Value = Value0
+    ;   findall(V, plans:plan_slot(Name, Key, V), Values),
+        nth1(Index, Values, Value)
+    ).
+
+name_inputs(Pairs) :-
+    memberchk(inputs-Inputs, Pairs),
+    (   is_list(Inputs) -> maplist(name_input, Inputs) ; true ).
+
+name_input(Input-Var) :-
+    var(Var),
+    atom(Input),
+    !,
+    atom_codes(Input, [C0|Cs]),
+    code_type(U, to_upper(C0)),
+    atom_codes(Name, [U|Cs]),
+    Var = '$VAR'(Name).
+name_input(_).
+
+slot_text(subgoals-Body, subgoals-Text) :- !,
+    with_output_to(string(Text),
+                   ( current_output(Out),
+                     print_term(Body, [ output(Out), right_margin(88), tab_width(0),
+                                        write_options([ quoted(true), numbervars(true),
+                                                        portray(true),
+                                                        spacing(next_argument) ])
+                                      ]) )).
+slot_text(description-D, description-D) :- !.
+slot_text(Key-Value, Key-Text) :-
+    goal_text_readable(Value, Text).
+
+goal_text_readable(Term, Text) :-
+    format(string(Text), "~W",
+           [Term, [quoted(true), numbervars(true), spacing(next_argument)]]).

@@ -37,6 +37,6 @@ export PATH="$(dirname "$swipl"):$PATH"
 export SWI_HOME_DIR=$("$swipl" --dump-runtime-variables | sed -n 's/^PLBASE="\(.*\)";$/\1/p')
 "$venv/bin/python" -m pip install -q --upgrade pip >/dev/null || die "pip upgrade failed: is the package index reachable?"
 "$venv/bin/python" -m pip install -q -e "$root" || die "pip install failed (see above): is the package index reachable?"
-"$venv/bin/python" -c 'import janus_swi, pybullet, trimesh, fcl' || die "the venv's packages do not import"
+"$venv/bin/python" -c 'import janus_swi, pybullet, trimesh, fcl, matplotlib, tqdm, ray' || die "the venv's packages do not import"
 echo "$want" > "$stamp"
 echo "setup-venv: $venv ready"

@@ -1,59 +1,38 @@
-"""``chores run`` and ``chores trials``: build the simulator and the executive, run,
-report."""
+"""The commands behind the command line: ``run``, ``trials``, ``report`` and ``plan``.
+
+Each takes the parsed options and returns the exit code: 0 success, 1 the activity (or
+a trial) failed, 2 bad input (raised as UsageError, reported by the CLI).
+"""
 from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 from pathlib import Path
-from typing import Any
+from typing import Any, Iterable, Iterator
 
-from .bridge import KnowledgeBase
-from .executive import Executive, RunResult
-from .report import format_summary
-from .trace import Trace
-
-Q_GOAL = "executive:executive_goal(N, I, G)"
+from .usage import UsageError
 
 
-def goal_text(kb: KnowledgeBase, goal: str, inputs: dict[str, str]) -> str:
-    """The goal term as text: a term given whole, or a name with --NAME TERM inputs."""
-    if "(" in goal or not inputs and not kb.holds("plans:plan_slot(N, inputs, [_|_])", {"N": goal}):
-        if inputs:
-            raise ValueError(f"goal {goal!r} is a term; it takes no --NAME inputs")
-        return goal
-    answer = kb.once(Q_GOAL, {"N": goal, "I": inputs})
-    if answer is None:
-        raise ValueError(f"cannot build goal {goal!r} from inputs {inputs}")
-    return str(answer["G"])
-
-
-def make_sim(args: argparse.Namespace, seed: int) -> Any:
-    from sim import FaultProfile, Sim
-    if args.faults == "none":
-        faults = FaultProfile.none()
-    elif args.faults == "default":
-        faults = FaultProfile.default()
-    else:
-        faults = FaultProfile.load(Path(args.faults))
-    return Sim(world=args.world, seed=seed, gui=args.gui, faults=faults)
-
-
-def run_once(args: argparse.Namespace, goal: str, seed: int, kb: KnowledgeBase,
-             trace_path: Path | None) -> RunResult:
-    sim = make_sim(args, seed)
-    trace = Trace(trace_path)
-    try:
-        return Executive(sim, kb, trace).run(goal, seed, time_limit=args.time_limit)
-    finally:
-        trace.close()
-        sim.close()
+def run_settings(args: argparse.Namespace) -> Any:
+    """The run settings of the options, with the files they name checked."""
+    from .runs import RunSettings
+    if not args.world.is_file():
+        raise UsageError(f"--world {args.world}: no such file")
+    if args.faults not in ("default", "none") and not Path(args.faults).is_file():
+        raise UsageError(f"--faults {args.faults}: neither 'default', 'none' nor a JSON file")
+    return RunSettings(world=args.world, faults=args.faults, time_limit=args.time_limit, gui=args.gui)
 
 
 def run_command(args: argparse.Namespace, inputs: dict[str, str]) -> int:
+    from .bridge import KnowledgeBase
+    from .report import format_summary
+    from .runs import goal_text, run_once
+    settings = run_settings(args)
     kb = KnowledgeBase()
     goal = goal_text(kb, args.goal, inputs)
-    result = run_once(args, goal, args.seed, kb, args.trace)
+    result = run_once(kb, settings, goal, args.seed, args.trace)
     if args.json:
         print(json.dumps(result.summary(), sort_keys=True))
     else:
@@ -62,6 +41,7 @@ def run_command(args: argparse.Namespace, inputs: dict[str, str]) -> int:
 
 
 def parse_seeds(text: str) -> list[int]:
+    """Seeds from ``A-B`` (both included) or ``A,B,C``; UsageError for anything else."""
     try:
         if "-" in text:
             first, last = (int(t) for t in text.split("-", 1))
@@ -69,42 +49,142 @@ def parse_seeds(text: str) -> list[int]:
         else:
             seeds = [int(t) for t in text.split(",")]
     except ValueError:
-        raise ValueError(f"--seeds {text!r}: expected A-B or A,B,C") from None
+        raise UsageError(f"--seeds {text!r}: expected A-B or A,B,C with whole numbers A <= B") from None
     if not seeds:
-        raise ValueError(f"--seeds {text!r}: no seeds in that range")
+        raise UsageError(f"--seeds {text!r}: no seeds in that range (A-B needs A <= B)")
+    if len(set(seeds)) != len(seeds):
+        raise UsageError(f"--seeds {text!r}: a seed is listed twice")
     return seeds
 
 
+def _engine(args: argparse.Namespace, config: Any) -> Any:
+    if args.engine == "ray":
+        from .ray_engine import RayEngine
+        return RayEngine(config, args.jobs, args.address)
+    if args.address is not None:
+        raise UsageError("--address names a Ray cluster: use it with --engine ray")
+    from .pool import LocalPool
+    return LocalPool(config, args.jobs or os.cpu_count() or 1)
+
+
+def _progress(records: Iterable[dict[str, Any]], total: int) -> Iterator[dict[str, Any]]:
+    """The records as they come, with a progress bar on a terminal (none otherwise)."""
+    from tqdm import tqdm
+    from .batch import trial_succeeded
+    succeeded = 0
+    with tqdm(total=total, unit="trial", desc="trials", file=sys.stderr,
+              disable=not sys.stderr.isatty()) as bar:
+        for record in records:
+            succeeded += trial_succeeded(record)
+            bar.set_postfix(succeeded=succeeded, refresh=False)
+            bar.update()
+            yield record
+
+
 def trials_command(args: argparse.Namespace, inputs: dict[str, str]) -> int:
-    kb = KnowledgeBase()
-    goal = goal_text(kb, args.goal, inputs)
+    from .batch import latest_per_seed, summarize
+    from .bridge import KnowledgeBase
+    from .records import TrialsFile
+    from .report import format_batch
+    from .runs import goal_text
+    from .trials import TrialConfig
+    if args.resume and args.out is None:
+        raise UsageError("--resume reads the trials done from --out FILE: give --out")
     seeds = parse_seeds(args.seeds)
-    out = open(args.out, "a", encoding="utf-8") if args.out else None
-    results: list[RunResult] = []
+    settings = run_settings(args)
+    goal = goal_text(KnowledgeBase(), args.goal, inputs)
+    results = TrialsFile(args.out, goal) if args.out is not None else None
+    done = results.seeds() if results is not None and args.resume else set()
+    todo = [s for s in seeds if s not in done]
+    if args.trace_dir is not None:
+        args.trace_dir.mkdir(parents=True, exist_ok=True)
+    config = TrialConfig(goal=goal, settings=settings, trace_dir=args.trace_dir)
+    new: list[dict[str, Any]] = []
     try:
-        for i, seed in enumerate(seeds):
-            result = run_once(args, goal, seed, kb, None)
-            results.append(result)
-            if out is not None:
-                out.write(json.dumps(result.summary(), sort_keys=True) + "\n")
-                out.flush()
-            if sys.stderr.isatty():
-                print(f"\r{i + 1}/{len(seeds)} trials", end="", file=sys.stderr)
-        if sys.stderr.isatty():
-            print(file=sys.stderr)
+        with _engine(args, config) as engine:
+            if results is not None:
+                results.open()
+            for record in _progress(engine.run(todo), len(todo)):
+                if results is not None:
+                    results.append(record)
+                new.append(record)
+    except KeyboardInterrupt:
+        where = f"; {args.out} holds them, run again with --resume to go on" if args.out else ""
+        print(f"chores: interrupted after {len(new)} of {len(todo)} trials{where}", file=sys.stderr)
+        return 1
     finally:
-        if out is not None:
-            out.close()
-    succeeded = sum(r.success for r in results)
-    injected = sum(len(r.injected_faults) for r in results)
-    failures = [f for r in results for f in r.failures]
-    recovered = sum(f["recovered"] for f in failures)
-    summary = {"goal": goal, "trials": len(results), "succeeded": succeeded,
-               "success_rate": round(succeeded / len(results), 3) if results else 0.0,
-               "injected_faults": injected, "failures": len(failures), "recovered": recovered,
-               "faults": args.faults}
-    print(json.dumps(summary, sort_keys=True) if args.json else
-          f"{goal}: {succeeded}/{len(results)} trials succeeded "
-          f"({summary['success_rate']:.0%}); {injected} faults injected, "
-          f"{len(failures)} failures, {recovered} recovered (faults: {args.faults})")
-    return 0 if succeeded == len(results) else 1
+        if results is not None:
+            results.close()
+    wanted = set(seeds)
+    pool = results.records if results is not None else new
+    records = [r for r in latest_per_seed(pool) if r["seed"] in wanted]
+    summary = summarize(goal, records)
+    print(json.dumps(summary.as_dict(), sort_keys=True) if args.json else format_batch(summary))
+    return 0 if summary.succeeded == summary.trials else 1
+
+
+def report_command(args: argparse.Namespace) -> int:
+    from .records import TRACE, file_kind, read_lines, trace_events
+    records, _ = read_lines(args.file)
+    if file_kind(args.file, records) == TRACE:
+        return _report_trace(args, trace_events(records))
+    return _report_trials(args, records)
+
+
+def _report_trace(args: argparse.Namespace, events: list[Any]) -> int:
+    from .report import format_statistics
+    from .statistics import execution_statistics
+    stats = {name: s.as_dict() for name, s in execution_statistics(events).items()}
+    if args.json:
+        print(json.dumps(stats, sort_keys=True))
+    else:
+        duration = max(e.time for e in events) - min(e.time for e in events)
+        print(format_statistics(stats, duration))
+    if args.plot is not None:
+        from .plots import plot_timeline
+        from .timeline import build_timeline
+        plot_timeline(build_timeline(events), args.plot)
+    return 0
+
+
+def _report_trials(args: argparse.Namespace, records: list[dict[str, Any]]) -> int:
+    from .batch import latest_per_seed, summarize
+    from .report import format_batch
+    goals = sorted({r["goal"] for r in records})
+    if len(goals) > 1:
+        raise UsageError(f"{args.file}: holds trials of several goals ({', '.join(goals)}); "
+                         "report each goal's file apart")
+    trials = latest_per_seed(records)
+    summary = summarize(goals[0], trials)
+    print(json.dumps(summary.as_dict(), sort_keys=True) if args.json else format_batch(summary))
+    if args.plot is not None:
+        from .plots import plot_failure_kinds
+        plot_failure_kinds(summary.goal, trials, args.plot)
+    return 0
+
+
+def plan_command(args: argparse.Namespace) -> int:
+    from .bridge import KnowledgeBase
+    from .report import format_plans
+    kb = KnowledgeBase()
+    if args.tree:
+        from .hierarchy import build_hierarchy, indented, to_dot, to_svg
+        hierarchy = build_hierarchy(kb, args.goal, args.depth)
+        if args.format == "dot":
+            text = to_dot(hierarchy)
+        elif args.format == "svg":
+            text = to_svg(to_dot(hierarchy))
+        else:
+            text = indented(hierarchy)
+    else:
+        if args.format != "text":
+            raise UsageError("--format dot and svg draw the hierarchy: add --tree")
+        plans = kb.once("executive:executive_plan_slots(G, P)", {"G": args.goal})
+        if not plans or not plans["P"]:
+            raise UsageError(f"no plan for a goal {args.goal!r} (try: chores query 'goal_level(N, L)')")
+        text = format_plans(plans["P"])
+    if args.out is not None:
+        args.out.write_text(text, encoding="utf-8")
+    else:
+        sys.stdout.write(text)
+    return 0

@@ -1,0 +1,81 @@
+"""One run of a goal in a fresh simulator: what ``chores run`` does, and what every trial
+of ``chores trials`` does in its worker, so that a seed gives the same result either way.
+"""
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from .bridge import KnowledgeBase
+from .executive import Executive, RunResult
+from .trace import Trace
+
+Q_GOAL = "executive:executive_goal(N, I, G)"
+Q_GOAL_KNOWN = "executive:executive_goal_known(G)"
+Q_HAS_INPUTS = "plans:plan_slot(N, inputs, [_|_])"
+
+
+@dataclass(frozen=True)
+class RunSettings:
+    """Everything but the goal and the seed that decides a run's outcome."""
+
+    world: Path
+    faults: str = "default"       # a fault profile: a JSON file, 'default' or 'none'
+    time_limit: float = 1800.0    # simulated seconds
+    gui: bool = False
+
+
+def goal_text(kb: KnowledgeBase, goal: str, inputs: dict[str, str]) -> str:
+    """The goal term as text: a term given whole, or a name with --NAME TERM inputs.
+
+    Raises ValueError for a goal that no plan of the library achieves."""
+    if "(" in goal or not inputs and not kb.holds(Q_HAS_INPUTS, {"N": goal}):
+        if inputs:
+            raise ValueError(f"goal {goal!r} is a term; it takes no --NAME inputs")
+        text = goal
+    else:
+        answer = kb.once(Q_GOAL, {"N": goal, "I": inputs})
+        if answer is None:
+            raise ValueError(f"cannot build goal {goal!r} from inputs {inputs}")
+        text = str(answer["G"])
+    if not kb.holds(Q_GOAL_KNOWN, {"G": text}):
+        raise ValueError(f"no plan achieves {text!r} (try: chores query 'goal_level(N, L)')")
+    return text
+
+
+def make_sim(settings: RunSettings, seed: int) -> Any:
+    from sim import FaultProfile, Sim
+    if settings.faults == "none":
+        faults = FaultProfile.none()
+    elif settings.faults == "default":
+        faults = FaultProfile.default()
+    else:
+        faults = FaultProfile.load(Path(settings.faults))
+    return Sim(world=settings.world, seed=seed, gui=settings.gui, faults=faults)
+
+
+def ground_truth(sim: Any, goal: str) -> bool | None:
+    """The simulator's own check that the goal holds after the run; None where the
+    simulator has no check for it (or no checks at all)."""
+    try:
+        from sim.verification import verify_goal
+    except ModuleNotFoundError as error:
+        if error.name != "sim.verification":
+            raise
+        return None
+    return verify_goal(sim, goal)
+
+
+def run_once(kb: KnowledgeBase, settings: RunSettings, goal: str, seed: int,
+             trace_path: Path | None = None) -> RunResult:
+    """Run ``goal`` (a goal term as text) in a new simulator seeded with ``seed``."""
+    sim = make_sim(settings, seed)
+    trace = Trace(trace_path)
+    try:
+        result = Executive(sim, kb, trace).run(goal, seed, time_limit=settings.time_limit)
+        return dataclasses.replace(result, verified=ground_truth(sim, goal))
+    finally:
+        trace.close()
+        sim.close()
