@@ -40,7 +40,7 @@ def build_parser() -> argparse.ArgumentParser:
     trials = sub.add_parser("trials", help="run a goal over many seeds, in parallel, and summarize",
                             description="Run a goal once per seed in worker processes (each its own "
                                         "SWI-Prolog and PyBullet) and print the success rate with its "
-                                        "95%% confidence interval and the failures per kind.")
+                                        "95% confidence interval and the failures per kind.")
     trials.add_argument("goal")
     trials.add_argument("--seeds", default="0-19", help="a range A-B or a list A,B,C (default 0-19)")
     trials.add_argument("--jobs", type=positive_int,
@@ -49,7 +49,7 @@ def build_parser() -> argparse.ArgumentParser:
     trials.add_argument("--resume", action="store_true",
                         help="run only the seeds that --out does not hold yet")
     trials.add_argument("--engine", choices=("local", "ray"), default="local",
-                        help="local: a pool of processes here (default); ray: Ray tasks")
+                        help="local: a pool of processes here (default); ray: Ray actors")
     trials.add_argument("--address", help="a running Ray cluster, HOST:PORT (default: a local Ray)")
     trials.add_argument("--trace-dir", type=Path, help="write each trial's trace to DIR/seed-S.jsonl")
     _run_options(trials, seed=False)

@@ -95,9 +95,9 @@ def plot_failure_kinds(goal: str, records: list[dict[str, Any]], path: Path) -> 
     else:
         left.text(0.5, 0.5, "no failures raised", ha="center", va="center", transform=left.transAxes)
     names = sorted(ended, key=lambda k: -ended[k])
-    right.barh(range(len(names)), [ended[n] for n in names], color="#e45756")
+    right.barh(range(len(names)), [ended[n] for n in names], height=0.6, color="#e45756")
     right.set_yticks(range(len(names)), [n.replace("_", " ") for n in names], fontsize=8)
-    right.invert_yaxis()
+    right.set_ylim(max(len(names), 4) - 0.5, -0.5)   # the most frequent on top, bars kept slim
     right.set_xlabel("trials")
     right.set_title("what ended the failed trials", fontsize=10)
     if not names:
