@@ -1,4 +1,4 @@
-# chores: make setup | run | test | bench | repl
+# chores: make setup | run | test | bench | evaluate | repl
 # Every target sets up what is missing first; nothing needs to be on PATH beforehand.
 SHELL := /bin/bash
 .DEFAULT_GOAL := run
@@ -10,9 +10,18 @@ SWIPL = $(shell cat $(ROOT)/.deps/swipl.path)
 SWI_HOME = $(shell $(SWIPL) --dump-runtime-variables | sed -n 's/^PLBASE="\(.*\)";$$/\1/p')
 RUN_ENV = PATH="$(dir $(SWIPL)):$(VENV)/bin:$$PATH" SWI_HOME_DIR="$(SWI_HOME)" PYTHONPATH="$(ROOT)/python"
 
-.PHONY: setup run test bench repl clean
+# make evaluate: the paper's evaluation (not part of make test; see the README for its
+# duration). A short run: make evaluate EVAL_SEEDS=0-3
+EVAL_SEEDS ?= 0-49
+EVAL_PERSONS ?= alice,bob
+EVAL_JOBS ?= $(shell nproc)
+EVAL_PASTA_SEED ?= 1
+EVAL_PASTA_FAULTS ?= none
+
+.PHONY: setup run test bench evaluate repl clean
 setup:
 	@bash scripts/setup_swipl.sh >/dev/null
+	@bash scripts/setup_graphviz.sh >/dev/null
 	@bash scripts/setup_venv.sh
 
 run: setup
@@ -23,6 +32,10 @@ test: setup
 
 bench: setup
 	@$(RUN_ENV) $(PY) scripts/run_benchmarks.py
+
+evaluate: setup
+	@$(RUN_ENV) $(PY) scripts/evaluate.py --seeds '$(EVAL_SEEDS)' --persons '$(EVAL_PERSONS)' \
+		--jobs '$(EVAL_JOBS)' --pasta-seed '$(EVAL_PASTA_SEED)' --pasta-faults '$(EVAL_PASTA_FAULTS)'
 
 repl: setup
 	@$(RUN_ENV) $(SWIPL) prolog/kb.pl

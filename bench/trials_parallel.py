@@ -1,0 +1,56 @@
+"""Trials in parallel: the wall time of 8 short trials in one worker process against two,
+worker start-up included, and the peak resident memory of a worker.
+
+Targets (issue: evaluation at scale): ``worker_speedup_2_vs_1`` at least 1.8 on two
+cores; ``peak_rss_mb_per_worker`` at most 400 MB. Prints the figures and merges them
+into bench/results.json (other keys kept); asserts nothing.
+
+    .venv/bin/python bench/trials_parallel.py
+"""
+from __future__ import annotations
+
+import json
+import resource
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "python"))
+
+from executor.pool import LocalPool  # noqa: E402
+from executor.runs import RunSettings  # noqa: E402
+from executor.trials import TrialConfig  # noqa: E402
+
+GOAL = "robot_at_pose([2.0, 2.0, 3.0])"
+SEEDS = list(range(8))
+RESULTS = ROOT / "bench" / "results.json"
+
+
+def batch_seconds(config: TrialConfig, jobs: int) -> tuple[float, int]:
+    """Wall time of the batch in ``jobs`` workers, and how many trials succeeded."""
+    started = time.perf_counter()
+    with LocalPool(config, jobs) as pool:
+        records = list(pool.run(SEEDS))
+    return time.perf_counter() - started, sum(r["success"] for r in records)
+
+
+def main() -> int:
+    config = TrialConfig(GOAL, RunSettings(world=ROOT / "models" / "kitchen.json"))
+    one, ok_one = batch_seconds(config, 1)
+    two, ok_two = batch_seconds(config, 2)
+    # the largest resident set of any process this one has waited for: the workers
+    peak_mb = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024
+    figures = {"worker_speedup_2_vs_1": round(one / two, 3), "peak_rss_mb_per_worker": round(peak_mb, 1)}
+    print(f"{len(SEEDS)} trials of {GOAL}: one worker {one:.1f} s ({ok_one} succeeded), "
+          f"two workers {two:.1f} s ({ok_two} succeeded)")
+    print(f"worker_speedup_2_vs_1 {figures['worker_speedup_2_vs_1']:.2f} (target >= 1.8); "
+          f"peak_rss_mb_per_worker {figures['peak_rss_mb_per_worker']:.0f} (target <= 400)")
+    merged = json.loads(RESULTS.read_text()) if RESULTS.exists() else {}
+    merged.update(figures)
+    RESULTS.write_text(json.dumps(merged, indent=2, sort_keys=True) + "\n")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
