@@ -10,6 +10,7 @@
             objects_at/2,               % +Furniture, -Object
             object_moved/1,             % +Object
             object_moved_at/2,          % ?Object, ?Time
+            object_placed/3,            % +Object, +[X, Y, Z], +Height
             object_stale/1,             % +Object
             part_state/3,               % ?Part, ?Key, ?Value
             container_open/1,           % ?Container
@@ -43,7 +44,7 @@
             [ believed_object/1, believed_instance/2, must_be_object/1, object_type/2,
               object_pose/2, object_seen_at/2, object_location/2, objects_at/2,
               object_moved/1, object_moved_at/2, object_stale/1, hand_holding/2,
-              hand_free/1, belief_holding/2, belief_released/1
+              hand_free/1, belief_holding/2, belief_released/1, object_placed/3
             ]).
 :- reexport(beliefs/parts, [part_state/3, container_open/1]).
 :- reexport(beliefs/percepts, [belief_percepts/3]).

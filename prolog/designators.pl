@@ -200,6 +200,8 @@ property(entity, near(P), [point(P)]).
 property(entity, name(O), [atom(O)]).
 property(entity, matches(preferred_entities(P)), [atom(P)]).
 property(entity, preferred_by(P), [atom(P)]).
+property(entity, fits_preferences_of(P), [atom(P)]).
+property(entity, in_cover_of_other(P), [atom(P)]).
 property(entity, not(P), [negated(entity, P)]).
 property(location, on(S), [place(S)]).
 property(location, in(C), [place(C)]).

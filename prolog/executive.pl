@@ -4,7 +4,7 @@
             executive_outcome/4,        % +GoalText, +TaskId, +Outcome, +Time
             executive_postcondition/2,  % +GoalText, -Result
             executive_recovery/4,       % +GoalText, +Failure, +Attempt, -DecisionDict
-            executive_tell/1,           % +FactText
+            executive_tell/2,           % +FactText, -Result
             executive_believed/1,       % +QueryText
             executive_perceive/2,       % +DesignatorText, -Object
             executive_goal/3,           % +Name, +Options, -GoalText
@@ -142,16 +142,19 @@ executive_recovery(Text, Failure, Attempt, _{action: Action, recovery: Recovery}
     ),
     (   Plan == seq([]) -> Recovery = null ; plan_dict(Plan, Recovery) ).
 
-%!  executive_tell(+FactText) is det.
+%!  executive_tell(+FactText, -Result) is det.
 %
-%   Runs a belief update of a plan's tell/1 step.
+%   Tells the beliefs what a plan says happened.  Result is `ok`, or the dict of the
+%   plan failure the update raised (an entity the designator no longer refers to).
 %
-%   @error domain_error(tellable, Fact) for anything that is not a belief update.
+%   @error domain_error(tellable, Fact) for a fact a plan may not tell.
 
-executive_tell(Text) :-
+executive_tell(Text, Result) :-
     goal_term(Text, Fact),
     (   tellable(Fact) -> true ; domain_error(tellable, Fact) ),
-    tell_fact(Fact).
+    catch(( tell_fact(Fact), Result = ok ),
+          plan_failure(Kind, Context),
+          ( failure_dict(Kind, Fact, Context, Failure), get_dict(failure, Failure, Result) )).
 
 tellable(belief_holding(_, _)).
 tellable(belief_released(_)).
@@ -167,9 +170,10 @@ tell_fact(belief_holding(Hand, Entity)) :-
     belief_holding(Hand, Object).
 tell_fact(belief_released(Hand)) :-
     belief_released(Hand).
-tell_fact(belief_placed(Entity, _Point)) :-
+tell_fact(belief_placed(Entity, Spot)) :-
     heuristics:entity_object(Entity, Object),
-    object_moved(Object).
+    (   ontology:object_property(Object, size, [_, _, Height]) -> true ; Height = 0.0 ),
+    object_placed(Object, Spot, Height).
 tell_fact(hands_checked) :-
     forall(( hand_holding(Hand, _),
              memberchk(Hand, [left, right]),

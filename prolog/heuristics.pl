@@ -4,6 +4,7 @@
 :- use_module(library(lists), [member/2]).
 :- use_module(designators).
 :- use_module(designators/entities, [entity_radius/2]).
+:- use_module(designators/locations, [location_contains/2]).
 :- use_module(designators/trajectories, [pre_grasp_point/5]).
 :- use_module(beliefs).
 :- use_module(semantic_map).
@@ -506,6 +507,19 @@ location_point(Location, Entity, Point) :-
 designator_solution_for(Location, Object, Point) :-
     designator_extend(Location, [for(Object)], Extended),
     designator_solution(Extended, Point), !.
+
+%   entity_at_location(+Entity, +Location): the entity the designator refers to lies at
+%   the location (and no hand holds it), as believed.
+entity_at_location(Entity0, Location) :-
+    designator_id(Entity0, Entity),
+    designator_reference(Entity, Object),
+    \+ hand_holding(_, Object),
+    \+ object_stale(Object),
+    (   Location = some(location, Props)
+    ->  true
+    ;   designator_description(Location, some(location, Props))
+    ),
+    location_contains(Props, Object).
 
 %!  location_free(+Point, +Entity) is semidet.
 %

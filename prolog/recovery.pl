@@ -95,7 +95,8 @@ recovery_rule(entity_closed, grip_failure, 1,
 %!  recovery_decision(+Goal, +Failure:dict, +Attempt:integer, -Decision) is det.
 %
 %   Reports Failure as a fact and decides: Decision is retry(Plan), return or
-%   propagate(Plan) with Plan a control structure (seq([]) for none).
+%   propagate(Plan) with Plan a control structure (seq([]) for none).  A goal that
+%   holds in the beliefs all the same returns: there is nothing left to recover.
 
 recovery_decision(Goal, Failure, Attempt, Decision) :-
     must_be(callable, Goal),
@@ -106,7 +107,9 @@ recovery_decision(Goal, Failure, Attempt, Decision) :-
     failure_context(Failure, Attempt, Context),
     beliefs:failure_report(Failure.put(_{goal: GoalText, context: Context})),
     functor(Goal, Name, _),
-    (   recovery_rule(Name, Kind, Budget, Recovery0),
+    (   catch(plans:goal_holds(Goal), _, fail)
+    ->  Decision = return                 % achieved all the same: nothing to recover
+    ;   recovery_rule(Name, Kind, Budget, Recovery0),
         Attempt =< Budget
     ->  bind_goal_args(Recovery0, Goal, Decision)
     ;   Decision = propagate(seq([]))

@@ -20,6 +20,8 @@
             object_new_name/2,          % +Type, -Object
             object_add/5,               % +Object, +Type, +[X, Y, Z, Yaw], +Time, +Props
             object_update/5,            % +Object, +Type, +[X, Y, Z, Yaw], +Time, +Props
+            objects_shifted/3,          % +Furniture, +DX, +DY
+            object_placed/3,            % +Object, +[X, Y, Z], +Height
             object_beliefs_reset/0
           ]).
 :- use_module(library(error), [must_be/2, domain_error/2, existence_error/2]).
@@ -173,6 +175,59 @@ object_update(Object, Type, [X, Y, Z, Yaw], Time, Props) :-
     ).
 :- det(object_add/5).
 :- det(object_update/5).
+
+%!  objects_shifted(+Furniture, +DX, +DY) is det.
+%
+%   The things believed in Furniture (a drawer pulled out or pushed in) moved with it
+%   by DX, DY, although nobody saw them move: their poses follow, their time of being
+%   seen stays.  Those seen just now are where they were seen.
+
+objects_shifted(Furniture, DX, DY) :-
+    belief_now(Now),
+    findall(O, ( at_member_(Furniture, O),
+                 \+ holding_(_, O, _),
+                 \+ belief_(O, _, _, _, _, _, Now) ), Objects0),
+    sort(Objects0, Objects),
+    forall(member(O, Objects), object_shifted(O, DX, DY)).
+:- det(objects_shifted/3).
+
+%!  object_placed(+Object, +Spot, +Height) is det.
+%
+%   The robot has put Object (Height tall) down on the surface point Spot = [X, Y, Z]:
+%   it is believed there, as if seen now, until a percept says otherwise.
+
+object_placed(Object, [X, Y, Z], Height) :-
+    must_be_object(Object),
+    belief_now(Now),
+    once(retract(belief_(Object, Type, X0, Y0, _, Yaw, _))),
+    CZ is Z + Height/2,
+    assertz(belief_(Object, Type, X, Y, CZ, Yaw, Now)),
+    point_cell(X0, Y0, Key0),
+    point_cell(X, Y, Key),
+    (   Key0 == Key
+    ->  true
+    ;   once(retract(cell_(Key0, Object))),
+        assertz(cell_(Key, Object))
+    ),
+    (   holding_(_, Object, _)
+    ->  true
+    ;   set_place(Object, [X, Y, CZ])
+    ).
+:- det(object_placed/3).
+
+object_shifted(Object, DX, DY) :-
+    once(retract(belief_(Object, Type, X0, Y0, Z, Yaw, Seen))),
+    X is X0 + DX,
+    Y is Y0 + DY,
+    assertz(belief_(Object, Type, X, Y, Z, Yaw, Seen)),
+    point_cell(X0, Y0, Key0),
+    point_cell(X, Y, Key),
+    (   Key0 == Key
+    ->  true
+    ;   once(retract(cell_(Key0, Object))),
+        assertz(cell_(Key, Object))
+    ),
+    set_place(Object, [X, Y, Z]).
 
 set_properties(Object, Pairs) :-
     forall(member(Key-Value, Pairs),

@@ -6,7 +6,8 @@
           ]).
 :- use_module(library(error), [existence_error/2]).
 :- use_module(library(lists), [member/2]).
-:- use_module('../semantic_map', [furniture/2, articulation/3, door_of/2,
+:- use_module(objects, [objects_shifted/3]).
+:- use_module('../semantic_map', [furniture/2, articulation/3, door_of/2, furniture_pose/2,
                                   container_region/4]).
 
 /** <module> Part states: doors and drawers of the semantic map, open or closed
@@ -46,7 +47,9 @@ part_percept(Part, Pairs) :-
     ->  true
     ;   existence_error(furniture, Part)
     ),
+    opening_now(Part, Before),
     forall(member(Key-Value, Pairs), set_part_state(Part, Key, Value)),
+    contents_follow(Part, Before),
     (   articulation(Part, Joint, _),
         joint_value(Pairs, Joint, Value)
     ->  open_threshold(Joint, Threshold),
@@ -57,6 +60,28 @@ part_percept(Part, Pairs) :-
     ;   true
     ).
 :- det(part_percept/2).
+
+% How far a drawer is believed pulled out, 0.0 for other parts or before any percept.
+opening_now(Part, Opening) :-
+    (   articulation(Part, prismatic, _),
+        member(Key, [opening, position, extension]),
+        part_state_(Part, Key, V),
+        number(V)
+    ->  Opening = V
+    ;   Opening = 0.0
+    ).
+
+% What lies in a drawer moves out and in with it.
+contents_follow(Part, Before) :-
+    opening_now(Part, After),
+    Delta is After - Before,
+    (   abs(Delta) > 0.005,
+        furniture_pose(Part, [_, _, Yaw])
+    ->  DX is Delta*cos(Yaw),
+        DY is Delta*sin(Yaw),
+        objects_shifted(Part, DX, DY)
+    ;   true
+    ).
 
 joint_value(Pairs, revolute, Value) :-
     memberchk(angle-Value, Pairs),

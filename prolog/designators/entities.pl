@@ -15,7 +15,7 @@
                               class/1, subclass_of/2]).
 :- use_module('../semantic_map', [furniture/2, furniture_pose/2, furniture_size/2,
                                   part_of_star/2, person/1, person_preference/3,
-                                  supporting_surface/3]).
+                                  supporting_surface/3, seat/3, person_seat/2]).
 :- use_module('../beliefs', [believed_instance/2, believed_object/1, object_type/2,
                              object_pose/2, object_location/2, objects_at/2,
                              object_stale/1, hand_holding/2]).
@@ -37,6 +37,10 @@ Properties (an entity satisfies all of them):
     fork); when no entity fitting the other properties is preferred, any of them
     (alice has no red plate, so any plate will do)
   - preferred_by(P): P's preferred entities first, the others after them
+  - fits_preferences_of(P): no property contradicts a preference of P (strictly: no
+    fallback to the others)
+  - in_cover_of_other(P): lies where a thing of its kind goes in the cover of a seat
+    other than P's (set for somebody else already)
   - not(Prop): Prop does not hold
 
 Candidates come from an index chosen by the properties (type, place, hand, name), most
@@ -206,6 +210,20 @@ holds(matches(preferred_entities(Person)), E) :-
     must_be_person(Person),
     preferred(Person, E).
 holds(preferred_by(_), _).
+holds(fits_preferences_of(Person), E) :-
+    must_be_person(Person),
+    preferred(Person, E).
+holds(in_cover_of_other(Person), E) :-
+    must_be_person(Person),
+    object_type(E, _),
+    \+ hand_holding(_, E),
+    object_pose(E, [X, Y, Z|_]),
+    seat(_, Seat, _),
+    \+ person_seat(Person, Seat),
+    catch(locations:cover_location(Seat, E, [CX, CY, CZ]), error(_, _), fail),
+    abs(Z - CZ) < 0.15,
+    (X - CX)**2 + (Y - CY)**2 < 0.1**2,
+    !.
 holds(not(P), E) :-
     \+ holds(P, E).
 

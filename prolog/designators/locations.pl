@@ -2,7 +2,8 @@
           [ location_solution/2,        % +Properties, -Location
             location_distance/3,        % +Point, +Point, -Distance
             cover_layout/3,             % ?Class, ?Lateral, ?Inward
-            cover_location/3            % +Seat, +Entity, -[X, Y, Z]
+            cover_location/3,           % +Seat, +Entity, -[X, Y, Z]
+            location_contains/2         % +Properties, +Object
           ]).
 :- use_module(library(error), [existence_error/2, domain_error/2]).
 :- use_module(library(lists), [member/2, append/3]).
@@ -368,6 +369,27 @@ arm_of(H, Arm) :-
         ;   Arm = Arm0
         )
     ).
+
+%!  location_contains(+Properties, +Object) is semidet.
+%
+%   The believed object Object lies at a location with Properties: in the cover spot
+%   for it (within 10 cm) where the properties name a cover, and on or in the places
+%   they name.  The other properties (near, reachable_with, ...) speak of how a spot is
+%   chosen, not of whether a thing is there.
+
+location_contains(Props, Object) :-
+    object_pose(Object, [X, Y, Z|_]),
+    (   memberchk(matches(entity_cover_location(_)), Props)
+    ->  seat_of(Props, _, Seat),
+        cover_location(Seat, Object, [CX, CY, CZ]),
+        abs(Z - CZ) < 0.15,
+        (X - CX)**2 + (Y - CY)**2 < 0.1**2
+    ;   true
+    ),
+    forall(( member(P, Props), P = on(S) ),
+           ( object_location(Object, on(Where)), place_argument(S, F), part_of_star(Where, F) )),
+    forall(( member(P, Props), P = in(C) ),
+           ( object_location(Object, in(Where)), place_argument(C, F), part_of_star(Where, F) )).
 
 %!  location_distance(+A, +B, -Distance) is det.
 %

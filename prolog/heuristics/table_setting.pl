@@ -1,9 +1,14 @@
 :- module(table_setting_heuristics,
           [ cover_items/1,              % -Types
             cover_item/3,               % +Persons, -Person, -Type
-            cover_designators/4         % +Person, +Type, -Entity, -Location
+            cover_designators/4,        % +Person, +Type, -Entity, -Location
+            cover_designators/5,        % +Person, +Type, -Strict, -Lenient, -Location
+            cover_item_placed/2         % +Person, +Type
           ]).
-:- use_module(library(lists), [member/2]).
+:- use_module(library(lists), [member/2, append/3]).
+:- use_module('../semantic_map', [person_seat/2]).
+:- use_module('../beliefs', [believed_instance/2, hand_holding/2, object_pose/2]).
+:- use_module('../designators/locations', [cover_location/3]).
 
 /** <module> Heuristics of setting a table: the items of a cover and where they go
 
@@ -34,6 +39,33 @@ cover_item(Persons, Person, Type) :-
 %   at Person's seat at the table.
 
 cover_designators(Person, Type, Entity, Location) :-
-    Entity = some(entity, [type(Type), status(clean), matches(preferred_entities(Person))]),
+    cover_designators(Person, Type, _, Entity, Location).
+
+%!  cover_designators(+Person, +Type, -Strict, -Lenient, -Location) is det.
+%
+%   Two descriptions of the entity for Person's cover: Strict fits every preference of
+%   Person, Lenient is a preferred one where there is one and else any; neither is
+%   set at the cover of somebody else already.  Location is its place in Person's cover.
+
+cover_designators(Person, Type, Strict, Lenient, Location) :-
+    Common = [type(Type), status(clean), not(in_cover_of_other(Person))],
+    append(Common, [fits_preferences_of(Person)], StrictProps),
+    append(Common, [matches(preferred_entities(Person))], LenientProps),
+    Strict = some(entity, StrictProps),
+    Lenient = some(entity, LenientProps),
     Location = some(location, [on(table), at(preferred_seating_location(Person, table)),
                                matches(entity_cover_location(Type))]).
+
+%!  cover_item_placed(+Person, +Type) is semidet.
+%
+%   A thing of Type is believed where it goes in Person's cover (and no hand holds it).
+
+cover_item_placed(Person, Type) :-
+    person_seat(Person, Seat),
+    believed_instance(Type, Object),
+    \+ hand_holding(_, Object),
+    object_pose(Object, [X, Y, Z|_]),
+    cover_location(Seat, Object, [CX, CY, CZ]),
+    abs(Z - CZ) < 0.15,
+    (X - CX)**2 + (Y - CY)**2 < 0.1**2,
+    !.

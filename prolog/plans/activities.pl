@@ -16,14 +16,20 @@ plans:plan(set_the_table(Persons),
           description: "Set the table: a cover for each person, at the person's seat, with the things the person prefers."
         }).
 
+% The entity the person prefers is searched for first everywhere it may be; only when
+% there is none, one that does not fit every preference is taken.
 plans:plan(cover_placed(Person, Type),
     plan{ level: activity,
           inputs: [person-Person, type-Type],
-          heuristics: [cover_designators(Person, Type, Entity, Location)],
-          subgoals: achieve(entity_placed_at_location(Entity, Location)),
+          heuristics: [cover_designators(Person, Type, Strict, Lenient, Location)],
+          subgoals: try_in_order([ achieve(entity_placed_at_location(Strict, Location)),
+                                   achieve(entity_placed_at_location(Lenient, Location)) ]),
           recover: [object_not_found, location_occupied],
           description: "Put an entity of a kind at a person's cover on the table."
         }).
+
+plans:holds(cover_placed(Person, Type)) :-
+    heuristics:cover_item_placed(Person, Type).
 
 % The paper's second activity (its Figure 7): the pot filled with tap water and put on
 % the hot plate, the colander into the sink while the water heats (the paper puts it

@@ -178,6 +178,10 @@ plans:plan(entity_closed(Container),
 
 plans:holds(entity_perceived(Entity)) :-
     heuristics:designator_has_reference(Entity).
+plans:holds(entity_transported(Entity, Location)) :-
+    heuristics:entity_at_location(Entity, Location).
+plans:holds(entity_placed_at_location(Entity, Location)) :-
+    heuristics:entity_at_location(Entity, Location).
 plans:holds(entity_picked_up(Entity, Hand)) :-
     heuristics:entity_in_hand(Entity, Hand).
 plans:holds(enclosing_entity_opened(_, Container)) :-

@@ -269,10 +269,22 @@ storage(File, World) -->
     (   { get_dict(storage, World, Storage) }
     ->  { must_be_entry(File, storage, dict, Storage),
           dict_pairs(Storage, _, Pairs),
-          findall(storage_(Class, Place), member(Class-Place, Pairs), Facts)
+          findall(storage_(Class, Place),
+                  ( member(Class-Places, Pairs),
+                    storage_place_names(Places, Names),
+                    member(Place, Names) ),
+                  Facts)
         },
         Facts
     ;   []
+    ).
+
+% A class is kept in one place or in several (a list, the first searched first).
+storage_place_names(Places, Names) :-
+    (   is_list(Places)
+    ->  maplist([P, N]>>atom_string(N, P), Places, Names)
+    ;   atom_string(Name, Places),
+        Names = [Name]
     ).
 
 entry_key(File, Entry, Dict, Key, Value) :-

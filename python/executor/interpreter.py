@@ -21,7 +21,7 @@ Q_HOLDS = "executive:executive_holds(G)"
 Q_OUTCOME = "executive:executive_outcome(G, I, O, T)"
 Q_POSTCONDITION = "executive:executive_postcondition(G, R)"
 Q_RECOVERY = "executive:executive_recovery(G, F, N, D)"
-Q_TELL = "executive:executive_tell(F)"
+Q_TELL = "executive:executive_tell(F, R)"
 Q_PERCEIVE = "executive:executive_perceive(D, O)"
 
 
@@ -229,6 +229,8 @@ class Tell(Task):
         self.interpreter = interpreter
 
     def on_tick(self, ctx: Context) -> None:
-        self.interpreter.kb.once(Q_TELL, {"F": self.spec})
+        result = self.interpreter.kb.once(Q_TELL, {"F": self.spec})["R"]
         self.interpreter.fluents.refresh_beliefs()
+        if result != "ok":
+            raise PlanFailure(failure_from_dict(result, ctx.time))
         self.succeed(ctx)
