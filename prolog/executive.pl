@@ -5,6 +5,7 @@
             executive_postcondition/2,  % +GoalText, -Result
             executive_recovery/4,       % +GoalText, +Failure, +Attempt, -DecisionDict
             executive_tell/2,           % +FactText, -Result
+            executive_goal_check/1,     % +GoalText
             executive_believed/1,       % +QueryText
             executive_perceive/2,       % +DesignatorText, -Object
             executive_goal/3,           % +Name, +Options, -GoalText
@@ -18,6 +19,7 @@
 :- use_module(library(lists), [member/2]).
 :- use_module(plans).
 :- use_module(recovery).
+:- use_module(goal_inputs, [goal_inputs_check/1]).
 :- use_module(heuristics).
 :- use_module(designators).
 :- use_module(beliefs).
@@ -141,6 +143,20 @@ executive_recovery(Text, Failure, Attempt, _{action: Action, recovery: Recovery}
     ;   Decision == return -> Action = return, Plan = seq([])
     ),
     (   Plan == seq([]) -> Recovery = null ; plan_dict(Plan, Recovery) ).
+
+%!  executive_goal_check(+GoalText) is det.
+%
+%   The goal parses, a plan achieves it, and its arguments fit the plan's inputs.
+%
+%   @error existence_error(plan, Goal); domain_error(goal_input(...), Value).
+
+executive_goal_check(Text) :-
+    goal_term(Text, Goal),
+    (   \+ \+ clause(plans:plan(Goal, _), true)
+    ->  true
+    ;   existence_error(plan, Goal)
+    ),
+    goal_inputs_check(Goal).
 
 %!  executive_tell(+FactText, -Result) is det.
 %

@@ -185,4 +185,24 @@ test(reset_forgets, fail) :-
     kb_reset,
     believed_object(_).
 
+% A fork in the drawer goes out with the drawer, though the camera did not see it move.
+test(drawer_contents_follow_the_drawer, true(Y =:= 3.23)) :-
+    fresh,
+    percept(fork, [2.0, 3.53, 0.70, 0.0], _{status: clean}, F),
+    belief_percepts([F], 1.0, [Fork]),
+    belief_percepts([_{type: drawer, pose: [2.0, 3.0, 0.72], properties: _{opening: 0.3}, name: drawer}],
+                    2.0, _),
+    object_pose(Fork, [_, Y0, _, _]),
+    Y is round(Y0*100)/100.
+
+% What the robot put down is believed where it put it, seen now.
+test(placed_where_put, true(P-T == [2.5, 0.91, 0.7625, 0.0]-3.0)) :-
+    fresh,
+    percept(plate, [4.3, 3.6, 0.52, 0.0], _{status: clean}, P0),
+    belief_percepts([P0], 1.0, [Plate]),
+    belief_percepts([], 3.0, _),
+    object_placed(Plate, [2.5, 0.91, 0.75], 0.025),
+    object_pose(Plate, P),
+    object_seen_at(Plate, T).
+
 :- end_tests(beliefs).

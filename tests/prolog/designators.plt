@@ -162,9 +162,28 @@ test(next_location_moves_on, true(D >= 0.05)) :-
     designator_next_solution(L, [First], Next),
     location_distance(First, Next, D).
 
+% A person's colour strictly: alice (red) has no red plate among those seen.
+test(fits_preferences_strictly, fail) :-
+    kitchen,
+    designator_solution(some(entity, [type(plate), fits_preferences_of(alice)]), _).
+
+test(fits_preferences_a_thing_without_colour, true(F == fork_1)) :-
+    kitchen,
+    designator_solution(some(entity, [type(fork), fits_preferences_of(alice)]), F), !.
+
+% A plate at bob's cover is taken for nobody else; for bob it is his.
+test(in_cover_of_another, true(Others-Bobs == [plate_3]-[])) :-
+    kitchen,
+    cover_location(seat_east, class(plate), [X, Y, Z]),
+    CZ is Z + 0.0125,
+    percept(plate, [X, Y, CZ, 0.0], _{colour: white, status: clean}, P),
+    belief_percepts([P], 2.0, _),
+    findall(O, designator_solution(some(entity, [type(plate), in_cover_of_other(alice)]), O), Others),
+    findall(O, designator_solution(some(entity, [type(plate), in_cover_of_other(bob)]), O), Bobs).
+
 % ---------------------------------------------------------------- locations
 
-test(cover_location_of_plate, P == [2.5, 0.86, 0.74]) :-
+test(cover_location_of_plate, P == [2.5, 0.91, 0.74]) :-
     kitchen,
     designator_solution(some(location, [on(table),
                                         at(preferred_seating_location(alice, table)),
@@ -178,21 +197,21 @@ test(cover_layout_fork_left_knife_right, true(XF < XP)) :-
     cover_location(seat_south, class(knife), [XK, _, _]),
     XK > XP.
 
-test(cover_for_a_class, P == [2.67, 1.03, 0.74]) :-
+test(cover_for_a_class, P == [2.67, 1.08, 0.74]) :-
     kitchen,
     designator_solution(some(location, [on(table),
                                         at(preferred_seating_location(alice, table)),
                                         matches(entity_cover_location(cup))]), P), !.
 
-test(cover_of_east_seat_faces_west, true(X < 3.1)) :-
+test(cover_of_east_seat_faces_west, true(X < 3.2)) :-
     kitchen,
     designator_solution(some(location, [at(preferred_seating_location(bob, table)),
                                         matches(entity_cover_location(plate_1))]),
                         [X, _, _]), !.
 
-test(occupied_cover_spot_gives_a_nearby_one, P == [2.46, 0.86, 0.74]) :-
+test(occupied_cover_spot_gives_a_nearby_one, P == [2.46, 0.91, 0.74]) :-
     kitchen,
-    percept(glass, [2.65, 0.86, 0.80, 0.0], _{}, G),
+    percept(glass, [2.65, 0.91, 0.80, 0.0], _{}, G),
     belief_percepts([G], 2.0, _),
     designator_solution(some(location, [at(preferred_seating_location(alice, table)),
                                         matches(entity_cover_location(plate_1))]), P), !.
@@ -200,7 +219,7 @@ test(occupied_cover_spot_gives_a_nearby_one, P == [2.46, 0.86, 0.74]) :-
 test(cover_spot_taken_throws_location_occupied,
      throws(plan_failure(location_occupied, _))) :-
     kitchen,
-    percept(bowl, [2.5, 0.86, 0.78, 0.0], _{}, B),
+    percept(bowl, [2.5, 0.91, 0.78, 0.0], _{}, B),
     belief_percepts([B], 2.0, _),
     designator_solution(some(location, [at(preferred_seating_location(alice, table)),
                                         matches(entity_cover_location(plate_1))]), _).

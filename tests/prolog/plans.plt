@@ -35,7 +35,8 @@ test(a_wide_place_is_looked_over_in_views, true(Pans-Narrow == [Left, Right]-[0.
     heuristics:view_pans(cupboard, Narrow),
     Pans = [Left, Right].
 
-test(no_search_behind_a_door_the_robot_cannot_open, true(Places == [cupboard, table, worktop, drawer])) :-
+test(no_search_behind_a_door_the_robot_cannot_open,
+     true(Places == [cupboard, cupboard_2, table, worktop, drawer, drawer_2])) :-
     heuristics:designator_id(some(entity, [type(cup)]), D),
     findall(P, heuristics:search_place(D, P), Places).      % not the dishwasher
 

@@ -11,7 +11,7 @@ test(door_is_part_of_cupboard, nondet) :-
     door_of(cupboard_door, cupboard),
     furniture(cupboard_door, door).
 
-test(parts_of_worktop, Parts == [drawer, hot_plate, sink]) :-
+test(parts_of_worktop, Parts == [drawer, drawer_2, hot_plate, sink]) :-
     setof(P, part_of(P, worktop), Parts).
 
 test(door_articulation, true(J-R == revolute-[0.0, 1.9])) :-
@@ -34,10 +34,13 @@ test(storage, nondet) :-
     storage_place(cup, cupboard),
     storage_place(fork, drawer).
 
-test(seats_of_table, Seats == [seat_east, seat_north, seat_south]) :-
+test(storage_in_several_places, Places == [cupboard, cupboard_2]) :-
+    findall(P, storage_place(plate, P), Places).
+
+test(seats_of_table, Seats == [seat_east, seat_north, seat_south, seat_west]) :-
     setof(S, Side^seat(table, S, Side), Seats).
 
-test(cover_pose_on_table_edge, true(Y =:= 0.7)) :-
+test(cover_pose_on_table_edge, true(Y =:= 0.75)) :-
     seat_cover_pose(seat_south, [X, Y0, Z, _]),
     X =:= 2.5, Z =:= 0.74,
     Y is round(Y0*100)/100.

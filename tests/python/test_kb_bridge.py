@@ -76,7 +76,7 @@ def test_designator_text_query_best_first() -> None:
     assert janus.query_once(q, {"D": "some(entity, [type(cup), matches(preferred_entities(alice))])"})["S"] == ["cup_1"]
     loc = janus.query_once(q, {"D": "some(location, [on(table), at(preferred_seating_location(alice, table)), "
                                     "matches(entity_cover_location(cup_1))])"})["S"]
-    assert loc[0] == [2.67, 1.03, 0.74]
+    assert loc[0] == [2.67, 1.08, 0.74]
 
 
 def test_designator_ids_cross_as_atoms() -> None:

@@ -24,7 +24,7 @@ def cups_on_table(sim: Sim) -> list[str]:
         if obj.type.name != "cup":
             continue
         (x, y, z), _ = p.getBasePositionAndOrientation(obj.body, physicsClientId=sim.client)
-        if 1.9 <= x <= 3.1 and 0.7 <= y <= 1.5 and abs(z - 0.74) < 0.02:
+        if 1.8 <= x <= 3.2 and 0.75 <= y <= 1.65 and abs(z - 0.74) < 0.02:
             on_table.append(name)
     return on_table
 
