@@ -19,6 +19,7 @@
 :- use_module(plans).
 :- use_module(devices).
 :- use_module(executive).
+:- use_module(goal_inputs).
 
 %!  kb_reset is det.
 %
