@@ -14,6 +14,7 @@ from .trace import Trace
 
 Q_GOAL = "executive:executive_goal(N, I, G)"
 Q_GOAL_KNOWN = "executive:executive_goal_known(G)"
+Q_GOAL_CHECK = "executive:executive_goal_check(G)"
 Q_HAS_INPUTS = "plans:plan_slot(N, inputs, [_|_])"
 
 
@@ -42,6 +43,7 @@ def goal_text(kb: KnowledgeBase, goal: str, inputs: dict[str, str]) -> str:
         text = str(answer["G"])
     if not kb.holds(Q_GOAL_KNOWN, {"G": text}):
         raise ValueError(f"no plan achieves {text!r} (try: chores query 'goal_level(N, L)')")
+    kb.once(Q_GOAL_CHECK, {"G": text})    # arguments that do not fit the plan's inputs raise
     return text
 
 
@@ -58,13 +60,8 @@ def make_sim(settings: RunSettings, seed: int) -> Any:
 
 def ground_truth(sim: Any, goal: str) -> bool | None:
     """The simulator's own check that the goal holds after the run; None where the
-    simulator has no check for it (or no checks at all)."""
-    try:
-        from sim.verification import verify_goal
-    except ModuleNotFoundError as error:
-        if error.name != "sim.verification":
-            raise
-        return None
+    simulator has no check for it."""
+    from sim.verification import verify_goal
     return verify_goal(sim, goal)
 
 
