@@ -1,5 +1,6 @@
 :- module(beliefs,
           [ belief_percepts/3,          % +Percepts, +Time, -Objects
+            belief_frame/3,             % +Percepts, +Time, -Expected
             believed_object/1,          % ?Object
             believed_instance/2,        % +Class, -Object
             must_be_object/1,           % +Object
@@ -11,6 +12,8 @@
             object_moved/1,             % +Object
             object_moved_at/2,          % ?Object, ?Time
             object_placed/3,            % +Object, +[X, Y, Z], +Height
+            objects_expected/2,         % +Seen, -Expected
+            objects_unseen/1,           % +Objects
             object_stale/1,             % +Object
             part_state/3,               % ?Part, ?Key, ?Value
             container_open/1,           % ?Container
@@ -44,10 +47,11 @@
             [ believed_object/1, believed_instance/2, must_be_object/1, object_type/2,
               object_pose/2, object_seen_at/2, object_location/2, objects_at/2,
               object_moved/1, object_moved_at/2, object_stale/1, hand_holding/2,
-              hand_free/1, belief_holding/2, belief_released/1, object_placed/3
+              hand_free/1, belief_holding/2, belief_released/1, object_placed/3,
+              objects_expected/2, objects_unseen/1
             ]).
 :- reexport(beliefs/parts, [part_state/3, container_open/1]).
-:- reexport(beliefs/percepts, [belief_percepts/3]).
+:- reexport(beliefs/percepts, [belief_percepts/3, belief_frame/3]).
 :- reexport(beliefs/reports,
             [ failure_report/1, failure/5, goal_outcome_report/1, goal_outcome/4 ]).
 

@@ -62,7 +62,11 @@ recovery_rule(entity_picked_up, location_unreachable, 2,
 % an obstacle put down): back off a little and plan the drive again from there.
 recovery_rule(robot_at_pose, navigation_blocked, 1,
               retry(seq([achieve(robot_backed_off(0.15))]))).
-recovery_rule(entity_put_down, location_occupied, 3, retry(seq([]))).
+recovery_rule(entity_put_down, location_occupied, 1, retry(seq([]))).
+% The spot is still taken (by something the robot sees there now): take that away
+% first, with the free hand, then put the entity down.
+recovery_rule(entity_transported, location_occupied, 2,
+              retry(seq([achieve(location_cleared(goal_arg(2), goal_arg(1)))]))).
 recovery_rule(entity_unhanded, grip_failure, 2, retry(seq([]))).
 recovery_rule(entity_put_down, navigation_blocked, 2,
               retry(seq([achieve(robot_backed_off(0.15))]))).

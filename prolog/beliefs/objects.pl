@@ -22,6 +22,9 @@
             object_update/5,            % +Object, +Type, +[X, Y, Z, Yaw], +Time, +Props
             objects_shifted/3,          % +Furniture, +DX, +DY
             object_placed/3,            % +Object, +[X, Y, Z], +Height
+            objects_expected/2,         % +Seen, -Expected
+            objects_unseen/1,           % +Objects
+            unseen_frames/1,            % -Frames
             object_beliefs_reset/0
           ]).
 :- use_module(library(error), [must_be/2, domain_error/2, existence_error/2]).
@@ -55,6 +58,8 @@ looks at the neighbourhood of a percept only.  An object in a hand moves with it
     at_member_/2,                   % Furniture, Object (most recent first)
     name_counter_/2,                % Type, N
     moved_/2,                       % Object, Time
+    unseen_/2,                      % Object, Frames its place was seen empty in a row
+    fallen_/1,                      % Object, once seen on the floor
     holding_/3.                     % Hand, Object, Grip
 
 :- multifile
@@ -191,6 +196,59 @@ objects_shifted(Furniture, DX, DY) :-
     forall(member(O, Objects), object_shifted(O, DX, DY)).
 :- det(objects_shifted/3).
 
+%!  unseen_frames(-Frames) is det.
+%
+%   A believed object whose place the camera has seen empty in this many frames in a
+%   row is no longer believed (once would take a misdetection for an empty place).
+
+unseen_frames(3).
+
+%!  objects_expected(+Seen, -Expected) is det.
+%
+%   Expected holds `[Object, X, Y, Z]` for each believed object that no hand holds and
+%   that is not in Seen (the objects associated with this frame's percepts): where the
+%   camera should see it if it is there.  The objects in Seen are seen where believed.
+
+objects_expected(Seen, Expected) :-
+    forall(( member(O, Seen), unseen_(O, _) ), retractall(unseen_(O, _))),
+    findall([O, X, Y, Z],
+            ( belief_(O, _, X, Y, Z, _, _),
+              \+ memberchk(O, Seen),
+              \+ holding_(_, O, _) ),
+            Expected).
+:- det(objects_expected/2).
+
+%!  objects_unseen(+Objects) is det.
+%
+%   The camera saw the places of Objects empty in this frame (it looked at where each is
+%   believed and nothing stood in the way): after unseen_frames/1 such frames in a row
+%   an object is no longer believed.
+
+objects_unseen(Objects) :-
+    unseen_frames(Limit),
+    forall(member(O, Objects),
+           (   belief_(O, _, _, _, _, _, _)
+           ->  (   retract(unseen_(O, N0)) -> true ; N0 = 0 ),
+               N is N0 + 1,
+               (   N >= Limit
+               ->  object_forget(O)
+               ;   assertz(unseen_(O, N))
+               )
+           ;   true
+           )).
+:- det(objects_unseen/1).
+
+object_forget(Object) :-
+    retractall(belief_(Object, _, _, _, _, _, _)),
+    retractall(belief_property_(Object, _, _)),
+    retractall(class_member_(_, Object)),
+    retractall(cell_(_, Object)),
+    retractall(place_(Object, _)),
+    retractall(at_member_(_, Object)),
+    retractall(moved_(Object, _)),
+    retractall(fallen_(Object)),
+    retractall(unseen_(Object, _)).
+
 %!  object_placed(+Object, +Spot, +Height) is det.
 %
 %   The robot has put Object (Height tall) down on the surface point Spot = [X, Y, Z]:
@@ -229,8 +287,10 @@ object_shifted(Object, DX, DY) :-
     ),
     set_place(Object, [X, Y, Z]).
 
+% A thing once seen on the floor is dirty, however clean it looks.
 set_properties(Object, Pairs) :-
-    forall(member(Key-Value, Pairs),
+    forall(( member(Key-Value, Pairs),
+             \+ ( Key == status, fallen_(Object) ) ),
            (   belief_property_(Object, Key, Old),
                Old == Value
            ->  true
@@ -245,6 +305,13 @@ set_place(Object, Point) :-
     ),
     retractall(place_(Object, _)),
     assertz(place_(Object, Place)),
+    (   Place == on(floor),
+        \+ fallen_(Object)
+    ->  assertz(fallen_(Object)),
+        retractall(belief_property_(Object, status, _)),
+        assertz(belief_property_(Object, status, dirty))
+    ;   true
+    ),
     retractall(at_member_(_, Object)),
     (   Place =.. [_, Where],
         Where \== floor
@@ -484,6 +551,7 @@ object_beliefs_reset :-
     maplist(retractall,
             [ belief_(_, _, _, _, _, _, _), belief_property_(_, _, _),
               class_member_(_, _), cell_(_, _), place_(_, _), at_member_(_, _),
-              name_counter_(_, _), moved_(_, _), holding_(_, _, _)
+              name_counter_(_, _), moved_(_, _), unseen_(_, _), fallen_(_),
+              holding_(_, _, _)
             ]).
 :- det(object_beliefs_reset/0).

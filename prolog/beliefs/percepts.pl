@@ -1,5 +1,6 @@
 :- module(belief_percepts,
-          [ belief_percepts/3           % +Percepts, +Time, -Objects
+          [ belief_percepts/3,          % +Percepts, +Time, -Objects
+            belief_frame/3              % +Percepts, +Time, -Expected
           ]).
 :- use_module(library(error), [must_be/2, domain_error/2, type_error/2]).
 :- use_module(library(apply), [maplist/2, maplist/3, foldl/5]).
@@ -8,7 +9,8 @@
 :- use_module(clock, [advance_time/1]).
 :- use_module(objects, [association_distance/1, held_association_distance/1,
                         object_candidate/4, object_pose/2, hand_holding/2,
-                        object_new_name/2, object_add/5, object_update/5]).
+                        object_new_name/2, object_add/5, object_update/5,
+                        objects_expected/2]).
 :- use_module(parts, [part_percept/2]).
 
 /** <module> Percepts: what the camera saw, associated with what the robot believes
@@ -48,6 +50,17 @@ belief_percepts(Percepts, Time, Objects) :-
     advance_time(Time),
     foldl(percept_object(Time), Percepts, Objects, [], _).
 :- det(belief_percepts/3).
+
+%!  belief_frame(+Percepts, +Time, -Expected) is det.
+%
+%   belief_percepts/3 for one camera frame, and the believed objects it did not see
+%   with where they should be (objects_expected/2), for the camera to tell whether it
+%   sees their places empty (objects_unseen/1).
+
+belief_frame(Percepts, Time, Expected) :-
+    belief_percepts(Percepts, Time, Objects),
+    objects_expected(Objects, Expected).
+:- det(belief_frame/3).
 
 percept_object(Time, Percept, Object, Used, [Object|Used]) :-
     (   is_dict(Percept)

@@ -3,7 +3,8 @@
             location_distance/3,        % +Point, +Point, -Distance
             cover_layout/3,             % ?Class, ?Lateral, ?Inward
             cover_location/3,           % +Seat, +Entity, -[X, Y, Z]
-            location_contains/2         % +Properties, +Object
+            location_contains/2,        % +Properties, +Object
+            location_obstructions/3     % +Properties, -Point, -Objects
           ]).
 :- use_module(library(error), [existence_error/2, domain_error/2]).
 :- use_module(library(lists), [member/2, append/3]).
@@ -369,6 +370,27 @@ arm_of(H, Arm) :-
         ;   Arm = Arm0
         )
     ).
+
+%!  location_obstructions(+Properties, -Point, -Objects) is semidet.
+%
+%   Point is the spot Properties describe first when nothing stands anywhere (the
+%   middle of a cover place, say), and Objects the believed things, other than the one
+%   to be put there, that stand on it.  Fails for descriptions of no placing spot.
+
+location_obstructions(Props, Point, Objects) :-
+    placed_entity(Props, Entity, Clearance),
+    findall(Spot, candidate_spot(Props, Entity, Spot), Spots),
+    cost_order(Props, Spots, [spot(Point, Place, _)|_]),
+    Point = [X, Y, Z],
+    findall(Other,
+            ( objects_at(Place, Other),
+              Other \== Entity,
+              object_pose(Other, [OX, OY, OZ, _]),
+              abs(OZ - Z) < 0.25,
+              entity_radius(Other, R),
+              (OX-X)**2 + (OY-Y)**2 < (Clearance + R)**2
+            ),
+            Objects).
 
 %!  location_contains(+Properties, +Object) is semidet.
 %

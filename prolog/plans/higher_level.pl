@@ -133,6 +133,16 @@ plans:plan(entity_transported(Entity, Location),
           description: "Carry a perceived entity to a location with the hand that suits both ends."
         }).
 
+% Clearing a spot: what stands where the entity is to go is taken away first, with the
+% hand that is free (the other may hold the entity meanwhile).
+plans:plan(location_cleared(Location, Entity),
+    plan{ level: higher_level,
+          inputs: [location-Location, entity-Entity],
+          subgoals: for_each(location_litter(Location, Entity, Thing, Destination),
+                             achieve(entity_transported(Thing, Destination))),
+          description: "Take away what stands where an entity is to be put: a dirty thing to the sink, a clean one to its place."
+        }).
+
 plans:plan(entity_placed_at_location(Entity0, Location0),
     plan{ level: higher_level,
           inputs: [entity-Entity0, location-Location0],
@@ -178,6 +188,8 @@ plans:plan(entity_closed(Container),
 
 plans:holds(entity_perceived(Entity)) :-
     heuristics:designator_has_reference(Entity).
+plans:holds(location_cleared(Location, Entity)) :-
+    \+ heuristics:location_litter(Location, Entity, _, _).
 plans:holds(entity_transported(Entity, Location)) :-
     heuristics:entity_at_location(Entity, Location).
 plans:holds(entity_placed_at_location(Entity, Location)) :-

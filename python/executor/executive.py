@@ -26,7 +26,8 @@ from .trace import Trace
 Q_RESET = "executive:executive_reset"
 Q_CHECK = "plans:plan_check"
 Q_ROBOT_STATE = "beliefs:robot_state_update(S)"
-Q_PERCEPTS = "beliefs:belief_percepts(P, T, _Objects)"
+Q_PERCEPTS = "beliefs:belief_frame(P, T, E)"
+Q_UNSEEN = "beliefs:objects_unseen(O)"
 Q_BELIEVED = "executive:executive_believed(Q)"
 Q_CONNECT = "geometry:geometry_connect(O)"
 Q_DISCONNECT = "geometry:geometry_disconnect"
@@ -105,7 +106,16 @@ class Executive:
         seen = self.sim.perceive()
         self._sensing += wallclock.perf_counter() - t0
         percepts = [p.as_dict() for p in seen]
-        self.kb.once(Q_PERCEPTS, {"P": percepts, "T": round(self.sim.time, 6)})
+        expected = self.kb.once(Q_PERCEPTS, {"P": percepts, "T": round(self.sim.time, 6)})["E"]
+        if expected:
+            # Believed things the camera did not see: is the place where each should be
+            # in view and empty (a depth image would show the floor or the board behind)?
+            t0 = wallclock.perf_counter()
+            clear = self.sim.camera.views_clear([tuple(e[1:]) for e in expected])
+            self._sensing += wallclock.perf_counter() - t0
+            absent = [e[0] for e, empty in zip(expected, clear) if empty]
+            if absent:
+                self.kb.once(Q_UNSEEN, {"O": absent})
         self.fluents.refresh_beliefs()
         self._next_percept = self.sim.time + self.percept_period
 

@@ -78,6 +78,26 @@ class Camera:
         hit = p.rayTest(start.tolist(), end.tolist(), physicsClientId=self.client)[0]
         return hit[0] == -1
 
+    def views_clear(self, points: list[tuple[float, float, float]]) -> list[bool]:
+        """For each point: in view, and nothing in the way up to 2 cm before it, as a
+        depth image would show (``visible_point`` for many points, one ray batch)."""
+        origin, rot = self._frame()
+        start = origin + rot[:, 0] * 0.03
+        results = [False] * len(points)
+        ends, todo = [], []
+        for k, point in enumerate(points):
+            target = np.array(point, float)
+            if not self.in_frustum(target, origin, rot):
+                continue
+            direction = target - start
+            ends.append((start + direction * max(0.0, 1.0 - 0.02 / max(float(np.linalg.norm(direction)), 1e-6))).tolist())
+            todo.append(k)
+        if todo:
+            hits = p.rayTestBatch([start.tolist()] * len(todo), ends, physicsClientId=self.client)
+            for k, hit in zip(todo, hits):
+                results[k] = hit[0] == -1
+        return results
+
     def _object_targets(self, obj: SimObject) -> list[tuple[np.ndarray, int, int | None]]:
         pos, orn = p.getBasePositionAndOrientation(obj.body, physicsClientId=self.client)
         rot = np.array(p.getMatrixFromQuaternion(orn, physicsClientId=self.client)).reshape(3, 3)

@@ -205,4 +205,31 @@ test(placed_where_put, true(P-T == [2.5, 0.91, 0.7625, 0.0]-3.0)) :-
     object_pose(Plate, P),
     object_seen_at(Plate, T).
 
+% A cup believed on the table whose place the camera sees empty, three frames in a
+% row, is no longer believed; one frame that sees it again starts the count anew.
+test(phantom_forgotten, true(Left-Gone == [cup_1]-[])) :-
+    fresh,
+    percept(cup, [2.5, 1.0, 0.79, 0.0], _{status: clean}, P),
+    belief_frame([P], 1.0, []),
+    belief_frame([], 1.5, [[cup_1|_]]),
+    objects_unseen([cup_1]),
+    objects_unseen([cup_1]),
+    belief_frame([P], 2.0, []),
+    objects_unseen([cup_1]),
+    objects_unseen([cup_1]),
+    findall(O, believed_object(O), Left),
+    objects_unseen([cup_1]),
+    findall(O, believed_object(O), Gone).
+
+% A fork seen on the floor is dirty from then on, even where it looks clean.
+test(fallen_is_dirty, true(S-S2 == dirty-dirty)) :-
+    fresh,
+    percept(fork, [2.5, 0.4, 0.01, 0.0], _{status: clean}, F),
+    belief_percepts([F], 1.0, [Fork]),
+    object_property(Fork, status, S),
+    object_placed(Fork, [2.5, 1.0, 0.74], 0.02),
+    percept(fork, [2.5, 1.0, 0.75, 0.0], _{status: clean}, F2),
+    belief_percepts([F2], 2.0, [Fork]),
+    object_property(Fork, status, S2).
+
 :- end_tests(beliefs).
