@@ -302,7 +302,7 @@ carry_hand(Entity, Location, Hand) :-
     ->  Hand = both
     ;   findall(Cost-H,
                 ( member(H, Hands),
-                  (hand_travel_cost(Entity, Location, H, Cost) -> true ; format(user_error, "DEBUG travel ~q ~q~n", [H, Hands]), fail) ),
+                  hand_travel_cost(Entity, Location, H, Cost) ),
                 Costed),
         (   Costed == []
         ->  throw_failure(location_unreachable, _{entity: Object, reason: "no hand can both pick and place it"})
@@ -313,7 +313,7 @@ carry_hand(Entity, Location, Hand) :-
 hand_travel_cost(Entity, Location, Hand, Cost) :-
     catch(( reachable_grip_standing_pose(Entity, Hand, [X1, Y1, _], Shift),
             location_point(Location, Entity, Point),
-            put_down_standing_pose(Point, Hand, [X2, Y2, _]) ), plan_failure(K_, C_), (format(user_error, "DEBUG ~q ~q ~q~n", [Hand, K_, C_]), fail)),
+            put_down_standing_pose(Point, Hand, [X2, Y2, _]) ), plan_failure(_, _), fail),
     robot_parameter(shifted_pose_cost, K),
     hypot(X1 - X2, Y1 - Y2, Travel),
     Cost is Travel + K*Shift.
@@ -358,9 +358,9 @@ reachable_grip_standing_pose(Entity, Hand, Pose, Shift) :-
     robot_parameter(nearer_step, Step),
     member(Nearer, [0.0, Step]),
     standing_pose_for_point([X, Y], Hand, Nearer, Pose, Shift),
-    (clear_of_open_doors(Pose) -> true ; format(user_error, "DEBUG doors ~q ~q~n", [Hand, Pose]), fail),
-    (clear_of_closed_container_door(Entity, Pose) -> true ; format(user_error, "DEBUG closed ~q ~q~n", [Hand, Pose]), fail),
-    (grip_reachable_from(Entity, Hand, Pose) -> true ; format(user_error, "DEBUG reach ~q ~q~n", [Hand, Pose]), fail), !.
+    clear_of_open_doors(Pose),
+    clear_of_closed_container_door(Entity, Pose),
+    grip_reachable_from(Entity, Hand, Pose), !.
 
 %   The door of a closed container that holds the entity will be opened before the grip.
 clear_of_closed_container_door(Entity, Pose) :-
