@@ -38,8 +38,7 @@ recovery_rule(entity_picked_up, grip_failure, 1,
 % likely cause (the paper's example); dry the grippers and try again.
 recovery_rule(entity_picked_up, grip_failure, 3,
               retry(seq([achieve(arms_idle),
-                         achieve(gripper_dried(left)),
-                         achieve(gripper_dried(right)),
+                         achieve(grippers_dried),
                          tell(object_moved(goal_arg(1))),
                          achieve(entity_perceived(goal_arg(1)))]))).
 recovery_rule(entity_retracted, location_unreachable, 1,
@@ -71,7 +70,7 @@ recovery_rule(entity_unhanded, grip_failure, 2, retry(seq([]))).
 recovery_rule(entity_put_down, navigation_blocked, 2,
               retry(seq([achieve(robot_backed_off(0.15))]))).
 recovery_rule(entity_transported, grip_failure, 1,
-              retry(seq([achieve(gripper_dried(left)), achieve(gripper_dried(right))]))).
+              retry(seq([achieve(grippers_dried)]))).
 recovery_rule(entity_transported, location_unreachable, 1,
               retry(seq([tell(hands_checked),
                          achieve(arms_idle),
@@ -92,9 +91,9 @@ recovery_rule(articulation_at_pos, grip_failure, 2,
 recovery_rule(entity_opened, container_stuck, 1, retry(seq([]))).
 recovery_rule(entity_closed, container_stuck, 1, retry(seq([]))).
 recovery_rule(entity_opened, grip_failure, 1,
-              retry(seq([achieve(gripper_dried(left)), achieve(gripper_dried(right))]))).
+              retry(seq([achieve(grippers_dried)]))).
 recovery_rule(entity_closed, grip_failure, 1,
-              retry(seq([achieve(gripper_dried(left)), achieve(gripper_dried(right))]))).
+              retry(seq([achieve(grippers_dried)]))).
 
 %!  recovery_decision(+Goal, +Failure:dict, +Attempt:integer, -Decision) is det.
 %

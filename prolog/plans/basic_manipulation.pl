@@ -272,6 +272,12 @@ plans:plan(part_observed(Part, Expected),
           description: "Look at where a door's or drawer's handle should be (as believed, or open, or closed), so that the beliefs know how far it is open."
         }).
 
+plans:plan(grippers_dried,
+    plan{ level: basic_manipulation,
+          subgoals: for_each(empty_hand(Hand), achieve(gripper_dried(Hand))),
+          description: "Dry the grippers of the hands that hold nothing (one that holds a thing cannot be dried)."
+        }).
+
 plans:plan(gripper_dried(Hand),
     plan{ level: basic_manipulation,
           inputs: [hand-Hand],

@@ -139,7 +139,7 @@ plans:plan(location_cleared(Location, Entity),
     plan{ level: higher_level,
           inputs: [location-Location, entity-Entity],
           subgoals: for_each(location_litter(Location, Entity, Thing, Destination),
-                             achieve(entity_transported(Thing, Destination))),
+                             achieve(entity_placed_at_location(some(entity, [name(Thing)]), Destination))),
           description: "Take away what stands where an entity is to be put: a dirty thing to the sink, a clean one to its place."
         }).
 

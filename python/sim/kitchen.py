@@ -215,6 +215,9 @@ def build_kitchen(world: WorldSpec, builder: BodyBuilder) -> Kitchen:
             kitchen.bodies[spec.name] = builder.build((x, y, 0.0), yaw, _table(spec), rgba=WOOD)
         elif spec.type == "worktop":
             kitchen.bodies[spec.name] = builder.build((x, y, 0.0), yaw, _worktop(spec, world), rgba=WHITE)
+        elif spec.type in ("cupboard", "dishwasher") and "door" not in spec.raw:
+            # Open shelving: the cabinet without a door.
+            kitchen.bodies[spec.name] = builder.build((x, y, 0.0), yaw, _cabinet(spec), rgba=WOOD)
         elif spec.type in ("cupboard", "dishwasher"):
             link, handle, kind = _door(spec)
             body = builder.build((x, y, 0.0), yaw, _cabinet(spec), links=[link], rgba=WOOD if spec.type == "cupboard" else STEEL)

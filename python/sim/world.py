@@ -203,10 +203,11 @@ def _furniture(check: _Checker, index: int, entry: Any, names: set[str]) -> Furn
     if kind == "drawer":
         check.number(entry, "height", where)
         check.numbers(check.key(entry, "articulation", where), "range", where + " articulation", 2)
-    if kind in ("cupboard", "dishwasher"):
+    if kind == "dishwasher" or kind == "cupboard" and "door" in entry:   # a cupboard may be open shelving
         door = check.key(entry, "door", where)
         check.text(door, "name", where + " door")
         check.numbers(check.key(door, "articulation", where + " door"), "range", where + " door articulation", 2)
+    if kind in ("cupboard", "dishwasher"):
         shelves = check.key(entry, "shelves", where)
         if not isinstance(shelves, list) or not shelves or not all(0 < s < size[2] for s in shelves):
             raise check.fail(where, f"'shelves' must list board heights inside the height {size[2]}")

@@ -13,7 +13,7 @@ test(grip_failure_in_pick_up_is_retried_after_perceiving_again,
     failure(grip_failure, F),
     recovery_decision(entity_picked_up(desig_1, right), F, 1, retry(seq(Steps))).
 
-test(second_grip_failure_dries_the_grippers, [true(memberchk(achieve(gripper_dried(right)), Steps))]) :-
+test(second_grip_failure_dries_the_grippers, [true(memberchk(achieve(grippers_dried), Steps))]) :-
     failure(grip_failure, F),
     recovery_decision(entity_picked_up(desig_1, right), F, 2, retry(seq(Steps))).
 
@@ -25,9 +25,15 @@ test(grip_plan_moves_the_arm_away_and_propagates, [true(Steps = [_, achieve(arms
     failure(grip_failure, F),
     recovery_decision(entity_gripped(desig_1, left), F, 1, propagate(seq(Steps))).
 
-test(carrying_plan_dries_a_wet_gripper, [true(Steps == [achieve(gripper_dried(left)), achieve(gripper_dried(right))])]) :-
+test(carrying_plan_dries_a_wet_gripper, [true(Steps == [achieve(grippers_dried)])]) :-
     failure(grip_failure, F),
     recovery_decision(entity_transported(desig_1, desig_2), F, 1, retry(seq(Steps))).
+
+test(only_empty_grippers_are_dried, true(Subgoals == seq([achieve(gripper_dried(left))]))) :-
+    kb_reset,
+    beliefs:belief_percepts([_{type: cup, pose: [2.5, 1.0, 0.79, 0.0], properties: _{}, name: none}], 1.0, [Cup]),
+    beliefs:belief_holding(right, Cup),
+    goal_plan(grippers_dried, with_failure_handling(seq([Subgoals]), _)).
 
 test(unknown_kind_of_failure_propagates, [true(D == propagate(seq([])))]) :-
     failure(hand_unavailable, F),

@@ -87,7 +87,7 @@ def test_a_plate_is_taken_from_under_the_cupboards_board_and_put_on_the_table(kb
     poses = {name: pose(sim, name) for name in ("plate_white", "plate_green", "plate_red", "plate_blue")}
     on_table = [name for name, (_, _, z, roll, _) in poses.items() if abs(z - 0.74) < 0.02 and abs(roll) < 0.1]
     assert len(on_table) == 1
-    assert sim.part_position("cupboard_door") < 0.1 and sim.part_position("cupboard_2_door") < 0.1
+    assert sim.part_position("cupboard_door") < 0.1
 
 
 def test_the_pasta_is_poured_from_its_package_into_the_pot(kb, sim):
