@@ -3,7 +3,7 @@
             executive_holds/1,          % +GoalText
             executive_outcome/4,        % +GoalText, +TaskId, +Outcome, +Time
             executive_postcondition/2,  % +GoalText, -Result
-            executive_recovery/4,       % +GoalText, +Failure, +Attempt, -DecisionDict
+            executive_recovery/5,       % +GoalText, +RecoveriesText, +Failure, +Attempt, -DecisionDict
             executive_tell/2,           % +FactText, -Result
             executive_goal_check/1,     % +GoalText
             executive_believed/1,       % +QueryText
@@ -133,13 +133,19 @@ postcondition_failure(entity_closed(_), container_stuck) :- !.
 postcondition_failure(articulation_at_pos(_, _), container_stuck) :- !.
 postcondition_failure(_, location_unreachable).
 
-%!  executive_recovery(+GoalText, +Failure:dict, +Attempt, -Decision:dict) is det.
+%!  executive_recovery(+GoalText, +RecoveriesText, +Failure:dict, +Attempt, -Decision:dict) is det.
 %
-%   Reports the failure and returns _{action: A, recovery: PlanDict|null}.
+%   Reports the failure and returns _{action: A, recovery: PlanDict|null}, decided by
+%   the recovery slot of the expanded plan (RecoveriesText, as plan_dict/2 gave it), or
+%   by that of the goal's plan clause where RecoveriesText is `none`.
 
-executive_recovery(Text, Failure, Attempt, _{action: Action, recovery: Recovery}) :-
+executive_recovery(Text, RecoveriesText, Failure, Attempt, _{action: Action, recovery: Recovery}) :-
     goal_term(Text, Goal),
-    recovery_decision(Goal, Failure, Attempt, Decision),
+    (   RecoveriesText == none
+    ->  recovery_decision(Goal, Failure, Attempt, Decision)
+    ;   term_string(Recoveries, RecoveriesText),
+        recovery_decision(Goal, Recoveries, Failure, Attempt, Decision)
+    ),
     (   Decision = retry(Plan) -> Action = retry
     ;   Decision = propagate(Plan) -> Action = propagate
     ;   Decision == return -> Action = return, Plan = seq([])
@@ -244,7 +250,9 @@ believable(content_cooked(_)).
 
 executive_perceive(Text, Object) :-
     goal_term(Text, Designator),
-    designator_next_free(Designator, Object),
+    catch(designator_next_free(Designator, Object),
+          error(existence_error(object, _), _),   % a thing named that is believed no more
+          fail),
     designator_bind(Designator, Object).
 
 designator_next_free(Designator, Object) :-
@@ -303,6 +311,10 @@ plan_dict(seq(L), _{op: seq, children: Ds}) :- !, children(L, Ds).
 plan_dict(par(L), _{op: par, children: Ds}) :- !, children(L, Ds).
 plan_dict(pursue(L), _{op: pursue, children: Ds}) :- !, children(L, Ds).
 plan_dict(try_in_order(L), _{op: try_in_order, children: Ds}) :- !, children(L, Ds).
+plan_dict(with_failure_handling(B, recovering(G, R)),
+          _{op: with_failure_handling, body: D, goal: T, recovery: RT}) :- !,
+    plan_dict(B, D), goal_text(G, T),
+    format(string(RT), "~k", [R]).
 plan_dict(with_failure_handling(B, G), _{op: with_failure_handling, body: D, goal: T}) :- !,
     plan_dict(B, D), goal_text(G, T).
 plan_dict(monitor(C, K, B), _{op: monitor, condition: CD, failure: K, body: D}) :- !,

@@ -23,9 +23,11 @@ A plan is a clause of plan/2: the goal it achieves and its slots
                      prepare: Prepare,         % auxiliary goals achieved first
                      subgoals: Body,           % a control structure
                      cleanup: Cleanup,         % auxiliary goals achieved last
-                     recover: Kinds,           % failure kinds it expects; with the
-                                               % kinds of its recovery_rule/4 clauses
-                                               % (recovery.pl), plan_slot/3's recover
+                     recover: Kinds,           % failure kinds it expects
+                     recovery: Recoveries,     % what it does with each: a list of
+                                               % recovery(Kind, Budget, Action), Action
+                                               % retry(Plan), propagate(Plan) or return
+                                               % (recovery.pl), in the plan's variables
                      description: Text }).
 
 Control structures in Body: seq/1, par/1, pursue/1, try_in_order/1,
@@ -76,8 +78,9 @@ basic_goal(camera,        [pan, tilt, zoom]).
 %!  goal_plan(+Goal, -Plan) is nondet.
 %
 %   Plan is the plan term of Goal, its heuristics run against the current beliefs:
-%   with_failure_handling(seq(Steps), Goal) where Steps are the prepare goals, the
-%   subgoals and the clean-up goals. Alternative plans on backtracking.
+%   with_failure_handling(seq(Steps), recovering(Goal, Recoveries)) where Steps are the
+%   prepare goals, the subgoals and the clean-up goals, and Recoveries the plan's
+%   recovery slot with its variables bound. Alternative plans on backtracking.
 %
 %   @error existence_error(plan, Goal) if no plan achieves Goal.
 
@@ -107,7 +110,8 @@ plan_expansion(Goal, Slots, Plan) :-
     maplist(wrap_achieve, Prepare, PrepareSteps),
     maplist(wrap_achieve, Cleanup, CleanupSteps),
     append([PrepareSteps, [Body], CleanupSteps], Steps),
-    Plan = with_failure_handling(seq(Steps), Goal).
+    slot(Slots, recovery, Recoveries),
+    Plan = with_failure_handling(seq(Steps), recovering(Goal, Recoveries)).
 
 %   expand_generators(+Body0, -Body): for_each(Generator, Step) becomes a seq/1 and
 %   try_each(Generator, Step) a try_in_order/1 of Step for each solution of Generator
@@ -151,6 +155,7 @@ default_slot(heuristics, []).
 default_slot(prepare, []).
 default_slot(cleanup, []).
 default_slot(recover, []).
+default_slot(recovery, []).
 default_slot(inputs, []).
 default_slot(description, "").
 default_slot(subgoals, seq([])).
@@ -161,7 +166,7 @@ default_slot(subgoals, seq([])).
 
 goal_holds(Goal) :-
     must_be(callable, Goal),
-    holds(Goal),
+    catch(holds(Goal), error(existence_error(object, _), _), fail),   % a thing believed no more
     !.
 
 %!  plan_slot(?GoalName, ?Slot, ?Value) is nondet.
@@ -175,27 +180,32 @@ plan_slot(Name, Slot, Value) :-
     functor(Goal, Name, _),
     (   Slot == monitor
     ->  plan_monitors(Slots, Value)
-    ;   Slot == recover
-    ->  plan_recovers(Name, Slots, Value)
     ;   var(Slot)
-    ->  (   member(Slot, [level, inputs, heuristics, prepare, subgoals, cleanup,
-                          recover, description]),
+    ->  (   plan_slot_name(Slot),
+            Slot \== monitor,
             slot(Slots, Slot, Value)
         ;   Slot = monitor,
             plan_monitors(Slots, Value)
-        ;   Slot = recover,
-            plan_recovers(Name, Slots, Value)
         )
-    ;   slot(Slots, Slot, Value)
+    ;   plan_slot_name(Slot)
+    ->  slot(Slots, Slot, Value)
+    ;   domain_error(plan_slot, Slot)
     ).
 
-%   The recover slot: the failure kinds the plan declares and those its recovery rules
-%   (recovery.pl) answer, in standard order.
-plan_recovers(Name, Slots, Kinds) :-
-    slot(Slots, recover, Declared),
-    findall(K, recovery:recovery_rule(Name, K, _, _), Ruled),
-    append(Declared, Ruled, All),
-    sort(All, Kinds).
+%!  plan_slot_name(?Slot) is nondet.
+%
+%   The slots of a plan (the paper's Figure 3, and level); monitor is derived.
+
+plan_slot_name(level).
+plan_slot_name(inputs).
+plan_slot_name(heuristics).
+plan_slot_name(prepare).
+plan_slot_name(subgoals).
+plan_slot_name(cleanup).
+plan_slot_name(monitor).
+plan_slot_name(recover).
+plan_slot_name(recovery).
+plan_slot_name(description).
 
 plan_monitors(Slots, Monitors) :-
     slot(Slots, subgoals, Body),
@@ -269,16 +279,15 @@ plan_check :-
            check_plan_clause(Goal, Slots, Ref)).
 
 check_plan_clause(Goal, Slots, Ref) :-
-    (   clause_property(Ref, file(File)) -> true ; File = unknown ),
-    (   clause_property(Ref, line_count(Line)) -> true ; Line = 0 ),
+    (   nonvar(Ref), clause_property(Ref, file(File)) -> true ; File = unknown ),
+    (   nonvar(Ref), clause_property(Ref, line_count(Line)) -> true ; Line = 0 ),
     catch(check_slots(Slots), error(Formal, _),
           throw(error(plan_error(Goal, File:Line, Formal), _))).
 
 check_slots(Slots) :-
     (   is_dict(Slots, plan) -> true ; type_error(plan_dict, Slots) ),
     forall(get_dict(Key, Slots, _),
-           (   memberchk(Key, [level, inputs, heuristics, prepare, subgoals, cleanup,
-                               recover, description])
+           (   plan_slot_name(Key), Key \== monitor
            ->  true
            ;   domain_error(plan_slot, Key)
            )),
@@ -294,7 +303,34 @@ check_slots(Slots) :-
     check_node(Body),
     slot(Slots, recover, Kinds),
     must_be(list, Kinds),
-    maplist(check_failure_kind, Kinds).
+    maplist(check_failure_kind, Kinds),
+    slot(Slots, recovery, Recoveries),
+    must_be(list, Recoveries),
+    maplist(check_recovery(Kinds), Recoveries),
+    forall(member(Kind, Kinds),
+           (   memberchk(recovery(Kind, _, _), Recoveries)
+           ->  true
+           ;   domain_error(recovery_for_declared_kind, Kind)
+           )).
+
+% A recovery of a kind the recover slot declares: a budget and an action whose plan is
+% a well-formed control structure.
+check_recovery(Kinds, Recovery) :-
+    (   Recovery = recovery(Kind, Budget, Action)
+    ->  true
+    ;   domain_error(recovery, Recovery)
+    ),
+    (   memberchk(Kind, Kinds)
+    ->  true
+    ;   domain_error(declared_kind_for_recovery, Kind)
+    ),
+    must_be(positive_integer, Budget),
+    (   recovery:recovery_action(Action)
+    ->  true
+    ;   domain_error(recovery_action, Action)
+    ),
+    (   arg(1, Action, Plan) -> check_node(Plan) ; true ).
+
 
 check_goal(Goal) :-
     (   var(Goal)
@@ -367,5 +403,9 @@ plan_problem(existence_error(basic_goal, G)) --> !,
     [ '~q is not a basic goal of the robot interface'-[G] ].
 plan_problem(domain_error(control_structure, N)) --> !,
     [ 'malformed control structure ~q'-[N] ].
+plan_problem(domain_error(recovery_for_declared_kind, K)) --> !,
+    [ 'the recover slot declares ~q, but the recovery slot says nothing about it'-[K] ].
+plan_problem(domain_error(declared_kind_for_recovery, K)) --> !,
+    [ 'a recovery for ~q, a kind the recover slot does not declare'-[K] ].
 plan_problem(Formal) -->
     [ '~q'-[Formal] ].

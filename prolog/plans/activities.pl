@@ -24,7 +24,6 @@ plans:plan(cover_placed(Person, Type),
           heuristics: [cover_designators(Person, Type, Strict, Lenient, Location)],
           subgoals: try_in_order([ achieve(entity_placed_at_location(Strict, Location)),
                                    achieve(entity_placed_at_location(Lenient, Location)) ]),
-          recover: [object_not_found, location_occupied],
           description: "Put an entity of a kind at a person's cover on the table."
         }).
 

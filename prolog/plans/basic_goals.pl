@@ -16,6 +16,9 @@ plans:plan(robot_at_pose([X, Y, Yaw]),
           inputs: [pose-[X, Y, Yaw]],
           subgoals: perform(base_navigate, _{x: X, y: Y, yaw: Yaw}),
           recover: [navigation_blocked],
+          % The base ran into something its floor plan did not show (an arm in the way
+          % of a door, an obstacle put down): back off a little and plan the drive again.
+          recovery: [ recovery(navigation_blocked, 1, retry(seq([achieve(robot_backed_off(0.15))]))) ],
           description: "Drive the base to a pose on a collision-free path."
         }).
 
@@ -56,6 +59,9 @@ plans:plan(hand_at_pose(Hand, Position, Grasp),
           heuristics: [grasp_parts(Grasp, Type, Yaw)],
           subgoals: perform(arm_pose, _{arm: Hand, position: Position, grasp: Type, yaw: Yaw,
                                         planned: @(true)}),
+          recover: [location_unreachable],
+          % The planner samples: a second search from the same start often succeeds.
+          recovery: [ recovery(location_unreachable, 2, retry(seq([]))) ],
           description: "Move one end effector to a position on a planned collision-free trajectory."
         }).
 
@@ -133,6 +139,8 @@ plans:plan(arm_at_idle_pose(Hand),
     plan{ level: basic_goal,
           inputs: [hand-Hand],
           subgoals: perform(arm_joints, _{arm: Hand, angles: idle, planned: @(true)}),
+          recover: [location_unreachable],
+          recovery: [ recovery(location_unreachable, 2, retry(seq([]))) ],
           description: "Move one arm to its idle pose, safe for driving."
         }).
 

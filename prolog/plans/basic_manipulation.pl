@@ -80,6 +80,8 @@ plans:plan(entity_gripped(Entity, Hand),
                           achieve(hand_gripping_with_end_vel(Hand, Velocity, EndVelocity)),
                           tell(belief_holding(Hand, Entity)) ]),
           recover: [grip_failure],
+          recovery: [ recovery(grip_failure, 1,
+                               propagate(seq([tell(belief_released(Hand)), achieve(arms_idle)]))) ],
           description: "Grip the entity with one hand: reach it on a collision-free trajectory and close the fingers on it."
         }).
 
@@ -99,6 +101,8 @@ plans:plan(entity_gripped(Entity, both),
                                 achieve(hand_gripping_with_end_vel(right, Velocity, EndVelocity)) ]),
                           tell(belief_holding(both, Entity)) ]),
           recover: [grip_failure],
+          recovery: [ recovery(grip_failure, 1,
+                               propagate(seq([tell(belief_released(both)), achieve(arms_idle)]))) ],
           description: "Grip the entity with both hands at its two handles."
         }).
 
@@ -108,7 +112,6 @@ plans:plan(entity_lifted(Entity, Hand),
           heuristics: [one_hand(Hand), lift_position(Entity, Hand, Lift, Grasp)],
           subgoals: monitor(not(touching(Hand)), entity_lost,
                             achieve(hand_at_pose_via(Hand, Lift, Grasp, []))),
-          recover: [entity_lost],
           description: "Lift the gripped entity, watching the touch sensors for a slip."
         }).
 
@@ -118,7 +121,6 @@ plans:plan(entity_lifted(Entity, both),
           heuristics: [two_hand_lift(Entity, Left, Right, Grasps)],
           subgoals: monitor(not(touching(both)), entity_lost,
                             achieve(hands_at_pose_straight(Left, Right, Grasps))),
-          recover: [entity_lost],
           description: "Lift the entity with both hands."
         }).
 
@@ -129,7 +131,10 @@ plans:plan(entity_retracted(Entity, Hand),
           subgoals: monitor(not(touching(Hand)), entity_lost,
                             seq([ achieve(hand_at_pose_via(Hand, Out, Grasp, [])),
                                   achieve(hand_at_pose(Hand, Carry, Grasp)) ])),
-          recover: [entity_lost, location_unreachable],
+          recover: [location_unreachable],
+          % The straight way back is out of reach: withdraw on a planned path.
+          recovery: [ recovery(location_unreachable, 1,
+                               retry(seq([achieve(entity_withdrawn_planned(Entity, Hand))]))) ],
           description: "Withdraw the lifted entity out of the furniture and hold it in the carry pose."
         }).
 
@@ -156,7 +161,6 @@ plans:plan(entity_dropped(Entity, Hand, Location),
           subgoals: monitor(not(touching(Hand)), entity_lost,
                             seq([ achieve(hand_at_pose(Hand, Above, Grasp)),
                                   achieve(hand_at_pose_via(Hand, Place, Grasp, [])) ])),
-          recover: [entity_lost],
           description: "Bring the held entity down onto the location."
         }).
 
@@ -180,6 +184,8 @@ plans:plan(entity_unhanded(Entity, Hand),
                           tell(belief_released(Hand)),
                           achieve(hand_at_pose_via(Hand, Retreat, Grasp, [])),
                           achieve(arm_at_idle_pose(Hand)) ]),
+          recover: [grip_failure],
+          recovery: [ recovery(grip_failure, 2, retry(seq([]))) ],
           description: "Open the hand and withdraw it from the entity."
         }).
 
@@ -216,6 +222,11 @@ plans:plan(articulation_at_pos(Part, Position),
                           achieve(arm_at_idle_pose(Hand)),
                           achieve(part_observed(Part, Position)) ]),
           recover: [container_stuck, grip_failure],
+          % A stuck door or drawer: let go, take the arm back, and pull again.
+          recovery: [ recovery(container_stuck, 2,
+                               retry(seq([ achieve(hand_not_gripping_with_end_vel(Hand, 0.05)),
+                                           achieve(arm_at_idle_pose(Hand)) ]))),
+                      recovery(grip_failure, 2, retry(seq([achieve(arm_at_idle_pose(Hand))]))) ],
           description: "Turn a door about its hinge by its handle."
         }).
 
@@ -241,6 +252,11 @@ plans:plan(articulation_at_pos(Drawer, open),
                           achieve(arm_at_idle_pose(Hand)),
                           achieve(part_observed(Drawer, open)) ]),
           recover: [container_stuck, grip_failure],
+          % A stuck door or drawer: let go, take the arm back, and pull again.
+          recovery: [ recovery(container_stuck, 2,
+                               retry(seq([ achieve(hand_not_gripping_with_end_vel(Hand, 0.05)),
+                                           achieve(arm_at_idle_pose(Hand)) ]))),
+                      recovery(grip_failure, 2, retry(seq([achieve(arm_at_idle_pose(Hand))]))) ],
           description: "Pull a drawer open by its handle, stepping back with it."
         }).
 
@@ -258,6 +274,9 @@ plans:plan(articulation_at_pos(Drawer, closed),
                           achieve(arm_at_idle_pose(Hand)),
                           achieve(part_observed(Drawer, closed)) ]),
           recover: [container_stuck],
+          recovery: [ recovery(container_stuck, 2,
+                               retry(seq([ achieve(hand_not_gripping_with_end_vel(Hand, 0.05)),
+                                           achieve(arm_at_idle_pose(Hand)) ]))) ],
           description: "Push a drawer shut with the closed fingers."
         }).
 

@@ -27,6 +27,8 @@ plans:plan(device_switched(Device, State),
                           achieve(camera_looking_at(Pressed)),
                           wait_for(believed(device_state(Device, State)), 2.0, location_unreachable) ]),
           recover: [location_unreachable],
+          % the press did not take (the finger slid off the switch): press again
+          recovery: [ recovery(location_unreachable, 1, retry(seq([]))) ],
           description: "Switch a device on or off by pressing its switch, and see that it is."
         }).
 
@@ -40,7 +42,6 @@ plans:plan(container_filled(Container0),
                           achieve(device_switched(tap, on)),
                           wait_for(believed(container_full(Container)), Timeout, location_unreachable),
                           achieve(device_switched(tap, off)) ]),
-          recover: [location_unreachable],
           description: "Fill a container with tap water: put it under the tap, open the tap, wait until it is full enough, close the tap."
         }).
 

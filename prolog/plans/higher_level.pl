@@ -22,7 +22,6 @@ plans:plan(entity_perceived(Entity0),
                                    try_each(search_place(Entity, Place),
                                             seq([ achieve(place_inspected(Place)),
                                                   perceive(Entity) ])) ]),
-          recover: [object_not_found],
           description: "Find an object that matches the designator: check the reference it has, else search the places where such things are kept."
         }).
 
@@ -62,7 +61,28 @@ plans:plan(entity_picked_up(Entity0, Requested),
                           achieve(entity_lifted(Entity, Hand)),
                           achieve(entity_retracted(Entity, Hand)) ]),
           cleanup: [container_tidied(Container)],
-          recover: [entity_lost, grip_failure],
+          recover: [grip_failure, entity_lost, navigation_blocked, location_unreachable],
+          recovery: [ % look again where the entity is, and grip it there
+                      recovery(grip_failure, 1,
+                               retry(seq([ tell(hands_checked), tell(object_moved(Entity)),
+                                           achieve(arms_idle), achieve(entity_perceived(Entity)) ]))),
+                      % gripping failed again where the entity was seen anew: a wet,
+                      % slippery gripper is the likely cause (the paper's example)
+                      recovery(grip_failure, 3,
+                               retry(seq([ achieve(arms_idle), achieve(grippers_dried),
+                                           tell(object_moved(Entity)),
+                                           achieve(entity_perceived(Entity)) ]))),
+                      recovery(entity_lost, 2,
+                               retry(seq([ tell(entity_released(Entity)),
+                                           achieve(empty_grippers_opened),
+                                           tell(object_moved(Entity)), achieve(arms_idle),
+                                           achieve(entity_perceived(Entity)) ]))),
+                      recovery(navigation_blocked, 2,
+                               retry(seq([achieve(arms_idle), achieve(robot_backed_off(0.15))]))),
+                      % no trajectory reaches the entity where it is believed: look again
+                      recovery(location_unreachable, 2,
+                               retry(seq([ tell(hands_checked), tell(object_moved(Entity)),
+                                           achieve(arms_idle), achieve(entity_perceived(Entity)) ]))) ],
           description: "Search the entity described by the designator. If it is already gripped do nothing; otherwise grip and lift it at a suitable location."
         }).
 
@@ -116,7 +136,10 @@ plans:plan(entity_put_down(Entity, Location, Hand),
                           achieve(entity_unhanded(Entity, Hand)),
                           tell(belief_placed(Entity, Point)) ]),
           cleanup: [arms_idle],
-          recover: [location_occupied, entity_lost],
+          recover: [location_occupied, navigation_blocked],
+          recovery: [ % the spot is taken: choose again (another free spot, if any)
+                      recovery(location_occupied, 1, retry(seq([]))),
+                      recovery(navigation_blocked, 2, retry(seq([achieve(robot_backed_off(0.15))]))) ],
           description: "Put the held entity down at a free spot of the location."
         }).
 
@@ -129,7 +152,20 @@ plans:plan(entity_transported(Entity, Location),
           subgoals: seq([ achieve(entity_picked_up(Entity, Hand)),
                           achieve(entity_put_down(Entity, Location, Hand)) ]),
           cleanup: [deferred_containers_closed],
-          recover: [grip_failure, entity_lost, location_occupied, navigation_blocked],
+          recover: [grip_failure, location_unreachable, entity_lost, location_occupied],
+          recovery: [ recovery(grip_failure, 1, retry(seq([achieve(grippers_dried)]))),
+                      recovery(location_unreachable, 1,
+                               retry(seq([ tell(hands_checked), achieve(arms_idle),
+                                           tell(object_moved(Entity)),
+                                           achieve(entity_perceived(Entity)) ]))),
+                      recovery(entity_lost, 1,
+                               retry(seq([ tell(entity_released(Entity)), achieve(arms_idle),
+                                           tell(object_moved(Entity)),
+                                           achieve(entity_perceived(Entity)) ]))),
+                      % the spot is still taken by something seen there now: take that
+                      % away first, with the free hand, then put the entity down
+                      recovery(location_occupied, 2,
+                               retry(seq([achieve(location_cleared(Location, Entity))]))) ],
           description: "Carry a perceived entity to a location with the hand that suits both ends."
         }).
 
@@ -150,7 +186,9 @@ plans:plan(entity_placed_at_location(Entity0, Location0),
                         designator_id(Location0, Location) ],
           subgoals: seq([ achieve(entity_perceived(Entity)),
                           achieve(entity_transported(Entity, Location)) ]),
-          recover: [object_not_found, grip_failure, entity_lost],
+          recover: [entity_lost],
+          recovery: [ recovery(entity_lost, 1,
+                               retry(seq([tell(entity_released(Entity)), achieve(arms_idle)]))) ],
           description: "Put an entity described by a designator at a location described by a designator."
         }).
 
@@ -169,7 +207,9 @@ plans:plan(entity_opened(Container),
           subgoals: seq([ achieve(robot_outside_door_range(Part, open)),
                           achieve(part_observed(Part, believed)),
                           achieve(articulation_at_pos(Part, open)) ]),
-          recover: [container_stuck],
+          recover: [container_stuck, grip_failure],
+          recovery: [ recovery(container_stuck, 1, retry(seq([]))),
+                      recovery(grip_failure, 1, retry(seq([achieve(grippers_dried)]))) ],
           description: "Open a cupboard, dishwasher or drawer by its door or front."
         }).
 
@@ -182,7 +222,9 @@ plans:plan(entity_closed(Container),
                           achieve(robot_outside_door_range(Part, closed)),
                           achieve(part_observed(Part, believed)),
                           achieve(articulation_at_pos(Part, closed)) ]),
-          recover: [container_stuck],
+          recover: [container_stuck, grip_failure],
+          recovery: [ recovery(container_stuck, 1, retry(seq([]))),
+                      recovery(grip_failure, 1, retry(seq([achieve(grippers_dried)]))) ],
           description: "Close a cupboard, dishwasher or drawer again."
         }).
 

@@ -20,7 +20,7 @@ Q_PLAN = "executive:executive_plan(G, P)"
 Q_HOLDS = "executive:executive_holds(G)"
 Q_OUTCOME = "executive:executive_outcome(G, I, O, T)"
 Q_POSTCONDITION = "executive:executive_postcondition(G, R)"
-Q_RECOVERY = "executive:executive_recovery(G, F, N, D)"
+Q_RECOVERY = "executive:executive_recovery(G, R, F, N, D)"
 Q_TELL = "executive:executive_tell(F, R)"
 Q_PERCEIVE = "executive:executive_perceive(D, O)"
 
@@ -56,7 +56,8 @@ class Interpreter:
             return cls(list(spec["children"]), parent)
         if op == "with_failure_handling":
             goal = spec["goal"]
-            return WithFailureHandling(spec["body"], self._handler(goal), parent, label=goal)
+            return WithFailureHandling(spec["body"], self._handler(goal, str(spec.get("recovery", "none"))),
+                                       parent, label=goal)
         if op == "monitor":
             return Monitor(compile_condition(spec["condition"], self.fluents), str(spec["failure"]),
                            spec["body"], parent, label=_label(parent))
@@ -80,11 +81,12 @@ class Interpreter:
             return Tell(spec["fact"], self, parent)
         raise PlanError(f"unknown control structure {op!r} in plan node {spec!r}")
 
-    def _handler(self, goal: str) -> Callable[[Failure, int, Context], Decision]:
+    def _handler(self, goal: str, recoveries: str) -> Callable[[Failure, int, Context], Decision]:
+        """Asks the knowledge base what the plan's recovery slot does with a failure."""
         def handle(failure: Failure, attempt: int, ctx: Context) -> Decision:
             self.failures_reported += 1
             report = {**failure.to_dict(), "id": self.failures_reported}
-            answer = self.kb.once(Q_RECOVERY, {"G": goal, "F": report, "N": attempt})
+            answer = self.kb.once(Q_RECOVERY, {"G": goal, "R": recoveries, "F": report, "N": attempt})
             if answer is None:
                 return Decision("propagate", reason="no recovery decision")
             decision = answer["D"]

@@ -13,7 +13,16 @@ test(picked_up_has_figure_4_slots, [nondet, true(Prepare == [enclosing_entity_op
 
 test(picked_up_recovers_its_failures, [nondet, true(Kinds == [entity_lost, grip_failure, location_unreachable,
                                                                 navigation_blocked])]) :-
-    plan_slot(entity_picked_up, recover, Kinds).
+    plan_slot(entity_picked_up, recover, Kinds0),
+    msort(Kinds0, Kinds).
+
+test(each_declared_kind_has_its_recovery, [nondet, true(Missing == [])]) :-
+    plan_slot(entity_picked_up, recover, Kinds),
+    plan_slot(entity_picked_up, recovery, Recoveries),
+    findall(K, ( member(K, Kinds), \+ memberchk(recovery(K, _, _), Recoveries) ), Missing).
+
+test(no_such_slot, throws(error(domain_error(plan_slot, no_such_slot), _))) :-
+    plan_slot(entity_picked_up, no_such_slot, _).
 
 test(lift_monitors_entity_lost, [nondet, true(Kind == entity_lost)]) :-
     plan_slot(entity_lifted, monitor, [Kind-_|_]).

@@ -8,8 +8,8 @@
 failure(Kind, _{id: 1, kind: Kind, goal: "gripper", time: 3.0, parameters: _{}}).
 
 test(grip_failure_in_pick_up_is_retried_after_perceiving_again,
-     [true(Steps == [tell(hands_checked), tell(object_moved(desig_1)), achieve(arms_idle),
-                     achieve(entity_perceived(desig_1))])]) :-
+     [true(Steps =@= [tell(hands_checked), tell(object_moved(E)), achieve(arms_idle),
+                      achieve(entity_perceived(E))])]) :-
     failure(grip_failure, F),
     recovery_decision(entity_picked_up(desig_1, right), F, 1, retry(seq(Steps))).
 
@@ -47,11 +47,32 @@ test(failures_become_facts, [true(Kinds == [entity_lost])]) :-
 
 test(decision_crosses_as_a_dict, [true(A-R == retry-null)]) :-
     failure(location_occupied, F),
-    executive_recovery("entity_put_down(desig_1, desig_2, right)", F, 1, D),
+    executive_recovery("entity_put_down(desig_1, desig_2, right)", none, F, 1, D),
     get_dict(action, D, A),
     get_dict(recovery, D, R).
 
-test(every_rule_names_a_known_kind, [true(Bad == [])]) :-
-    findall(K, ( recovery_rule(_, K, _, _), \+ beliefs:failure_kind(K) ), Bad).
+% The recoveries of the expanded plan, with the plan's own variables bound (here the
+% hand), come as text and decide.
+test(expanded_recoveries_decide, [true(Steps == [achieve(arm_at_idle_pose(left))])]) :-
+    failure(grip_failure, F),
+    format(string(R), "~k", [[recovery(grip_failure, 2, retry(seq([achieve(arm_at_idle_pose(left))])))]]),
+    executive_recovery("articulation_at_pos(cupboard_door, open)", R, F, 1, D),
+    get_dict(recovery, D, Dict),
+    get_dict(children, Dict, [Child]),
+    get_dict(goal, Child, Goal),
+    term_string(Step, Goal),
+    Steps = [achieve(Step)].
+
+test(every_recovery_names_a_known_kind, [true(Bad == [])]) :-
+    findall(K, ( plans:plan_slot(_, recovery, Rs), member(recovery(K, _, _), Rs),
+                 \+ beliefs:failure_kind(K) ), Bad).
+
+% plan_check speaks of a recover slot without its recovery, and of the reverse.
+test(declared_kind_without_recovery, throws(error(plan_error(_, _:_, domain_error(recovery_for_declared_kind, grip_failure)), _))) :-
+    plans:check_plan_clause(g, plan{level: basic_goal, recover: [grip_failure]}, _).
+
+test(recovery_of_an_undeclared_kind, throws(error(plan_error(_, _:_, domain_error(declared_kind_for_recovery, entity_lost)), _))) :-
+    plans:check_plan_clause(g, plan{level: basic_goal, recover: [],
+                                     recovery: [recovery(entity_lost, 1, retry(seq([])))]}, _).
 
 :- end_tests(recovery).
