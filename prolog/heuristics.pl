@@ -351,16 +351,29 @@ closed_container(Entity, Container) :-
 %   usual distance from the furniture or a step nearer (for a low grip from above), that
 %   is clear of open doors and from which the hand reaches the entity's grip points.
 %   Shift is how far the pose lies beside the one with the shoulder in line with the
-%   entity, where that one is blocked; the arm then reaches in at a slant.
+%   entity, where that one is blocked (by an obstacle, or by a door open or to be
+%   opened on the hinge's side); the arm then reaches in at a slant.
 reachable_grip_standing_pose(Entity, Hand, Pose, Shift) :-
     entity_object(Entity, Object),
     object_pose(Object, [X, Y, _Z|_]),
     robot_parameter(nearer_step, Step),
     member(Nearer, [0.0, Step]),
-    standing_pose_for_point([X, Y], Hand, Nearer, Pose, Shift),
+    standing_pose_for_point([X, Y], Hand, Nearer, Pose0, Shift0),
+    member(Along, [0.0, 0.12, -0.12, 0.24, -0.24]),
+    along_face(Pose0, Along, Pose),
+    Shift is Shift0 + abs(Along),
     clear_of_open_doors(Pose),
     clear_of_closed_container_door(Entity, Pose),
     grip_reachable_from(Entity, Hand, Pose), !.
+
+%   along_face(+Pose0, +Along, -Pose): Pose0 moved Along metres to its left (a free
+%   floor for the base where it moved at all).
+along_face(Pose, 0.0, Pose) :- !.
+along_face([X0, Y0, Yaw], Along, [X, Y, Yaw]) :-
+    X is X0 - sin(Yaw)*Along,
+    Y is Y0 + cos(Yaw)*Along,
+    geometric_property(base_pose_free(X, Y), Free),
+    Free \== false.
 
 %   The door of a closed container that holds the entity will be opened before the grip.
 clear_of_closed_container_door(Entity, Pose) :-

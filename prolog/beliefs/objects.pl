@@ -205,17 +205,25 @@ unseen_frames(3).
 
 %!  objects_expected(+Seen, -Expected) is det.
 %
-%   Expected holds `[Object, X, Y, Z]` for each believed object that no hand holds and
-%   that is not in Seen (the objects associated with this frame's percepts): where the
-%   camera should see it if it is there.  The objects in Seen are seen where believed.
+%   Expected holds `[Object, X, Y, Z]` for each believed object that no hand holds,
+%   that is not in Seen (the objects associated with this frame's percepts) and was
+%   last seen more than two seconds ago: where the camera should see it if it is there.
+%   The objects in Seen are seen where believed.
 
 objects_expected(Seen, Expected) :-
     forall(( member(O, Seen), unseen_(O, _) ), retractall(unseen_(O, _))),
+    belief_now(Now),
+    unseen_grace(Grace),
     findall([O, X, Y, Z],
-            ( belief_(O, _, X, Y, Z, _, _),
+            ( belief_(O, _, X, Y, Z, _, T),
+              Now - T > Grace,
               \+ memberchk(O, Seen),
               \+ holding_(_, O, _) ),
             Expected).
+
+% A thing seen (or put down) this recently is not looked for yet: one just let go may
+% still be settling, or hidden behind the arm that let it go.
+unseen_grace(2.0).
 :- det(objects_expected/2).
 
 %!  objects_unseen(+Objects) is det.

@@ -211,10 +211,11 @@ test(phantom_forgotten, true(Left-Gone == [cup_1]-[])) :-
     fresh,
     percept(cup, [2.5, 1.0, 0.79, 0.0], _{status: clean}, P),
     belief_frame([P], 1.0, []),
-    belief_frame([], 1.5, [[cup_1|_]]),
+    belief_frame([], 1.5, []),                   % seen just now: not looked for yet
+    belief_frame([], 3.5, [[cup_1|_]]),
     objects_unseen([cup_1]),
     objects_unseen([cup_1]),
-    belief_frame([P], 2.0, []),
+    belief_frame([P], 4.0, []),
     objects_unseen([cup_1]),
     objects_unseen([cup_1]),
     findall(O, believed_object(O), Left),
