@@ -207,6 +207,7 @@ tell_fact(hands_checked) :-
            belief_released(Hand)).
 tell_fact(closing_deferred(Container)) :-
     (   heuristics:closing_deferred(Container) -> true
+    ;   \+ heuristics:container_part(Container, _) -> true     % nothing to close
     ;   assertz(heuristics:closing_deferred(Container))
     ).
 tell_fact(closing_done(Container)) :-

@@ -32,9 +32,10 @@ plans:plan(place_inspected(Place),
                         view_pans(Place, Pans) ],
           subgoals: seq([ achieve(arms_idle),
                           achieve(entity_opened(Place)),
+                          tell(closing_deferred(Place)),
                           achieve(robot_at_pose(Pose)),
                           achieve(camera_swept(Pans, Tilt)) ]),
-          description: "Stand in front of a place, open it if it is closed, and look it over, from one end to the other where it is wider than the camera sees."
+          description: "Stand in front of a place, open it if it is closed, and look it over, from one end to the other where it is wider than the camera sees; what it opened is closed by the plan above when its hands are free again."
         }).
 
 plans:plan(camera_swept([Pan|Pans], Tilt),

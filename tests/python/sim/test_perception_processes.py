@@ -31,16 +31,32 @@ def _face_cupboard(sim):
 def test_closed_door_hides_cups(sim):
     _face_cupboard(sim)
     seen = sim.perceive()
-    assert "cup" not in _types(seen)
+    in_cupboard = [x for x in seen if x.type == "cup" and x.pose.x > 4.0]   # the open shelf is beside it
+    assert in_cupboard == []
     door = [x for x in seen if x.name == "cupboard_door"]
     assert door and door[0].properties["angle"] == pytest.approx(0.0, abs=0.01)
     part = sim.kitchen.parts["cupboard_door"]
     p.resetJointState(part.body, part.joint, 1.8, physicsClientId=sim.client)
     seen = sim.perceive()
-    cups = [x for x in seen if x.type == "cup"]
+    cups = [x for x in seen if x.type == "cup" and x.pose.x > 4.0]
     assert {c.properties["colour"] for c in cups} == {"red", "blue"}
     assert all(c.name is None for c in cups)
     assert all(math.dist(c.pose[:2], (4.3, 3.755)) < 0.25 for c in cups)
+
+
+def test_an_empty_place_is_seen_empty(sim):
+    """views_clear: where nothing stands the camera sees through to the point; a closed
+    door and a thing standing there are in the way (what tells a phantom belief)."""
+    _face_cupboard(sim)
+    part = sim.kitchen.parts["cupboard_door"]
+    p.resetJointState(part.body, part.joint, 0.0, physicsClientId=sim.client)
+    cup = sim.object_named("cup_red")
+    (cx, cy, cz), _ = p.getBasePositionAndOrientation(cup.body, physicsClientId=sim.client)
+    empty_in_view = (4.3, 3.3, 1.0)                   # before the cupboard, nothing there
+    behind_door = on_cup = (cx, cy, cz + 0.05)
+    assert sim.camera.views_clear([empty_in_view, behind_door]) == [True, False]
+    p.resetJointState(part.body, part.joint, 1.8, physicsClientId=sim.client)
+    assert sim.camera.views_clear([on_cup]) == [False]            # the cup itself is in the way
 
 
 def test_out_of_view_and_occlusion(sim):
