@@ -13,6 +13,7 @@ plans:plan(set_the_table(Persons),
           inputs: [persons-Persons],
           subgoals: for_each(cover_item(Persons, Person, Type),
                              achieve(cover_placed(Person, Type))),
+          cleanup: [deferred_containers_closed],
           description: "Set the table: a cover for each person, at the person's seat, with the things the person prefers."
         }).
 
@@ -53,5 +54,6 @@ plans:plan(boil_pasta,
                           achieve(device_switched(hot_plate, off)),
                           achieve(content_transfilled(Pot, Colander)),
                           achieve(entity_placed_at_location(Pot, some(location, [on(worktop)]))) ]),
+          cleanup: [deferred_containers_closed],
           description: "Boil pasta: fill the pot with water, boil it on the hot plate, cook the pasta in it, drain it in the colander."
         }).
