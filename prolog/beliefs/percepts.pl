@@ -3,7 +3,7 @@
             belief_frame/3              % +Percepts, +Time, -Expected
           ]).
 :- use_module(library(error), [must_be/2, domain_error/2, type_error/2]).
-:- use_module(library(apply), [maplist/2, maplist/3, foldl/5]).
+:- use_module(library(apply), [maplist/2, maplist/3, foldl/5, include/3]).
 :- use_module('../ontology', [must_be_class/1]).
 :- use_module(janus_values, [janus_value/2]).
 :- use_module(clock, [advance_time/1]).
@@ -48,6 +48,8 @@ belief_percepts(Percepts, Time, Objects) :-
     must_be(list, Percepts),
     must_be(number, Time),
     advance_time(Time),
+    include(named_percept, Percepts, Parts),
+    maplist(part_update, Parts),        % a drawer's contents move with it first
     foldl(percept_object(Time), Percepts, Objects, [], _).
 :- det(belief_percepts/3).
 
@@ -68,12 +70,8 @@ percept_object(Time, Percept, Object, Used, [Object|Used]) :-
     ;   type_error(dict, Percept)
     ),
     percept_key(Percept, type, Type),
-    (   get_dict(name, Percept, Name0),
-        janus_value(Name0, Name),
-        Name \== none, Name \== null, Name \== 'None', Name \== ''
-    ->  percept_properties(Percept, Pairs),
-        part_percept(Name, Pairs),
-        Object = Name
+    (   percept_name(Percept, Name)
+    ->  Object = Name                   % updated by part_update/1 before the objects
     ;   must_be_class(Type),
         percept_key(Percept, pose, Pose0),
         percept_pose(Pose0, Pose),
@@ -85,6 +83,21 @@ percept_object(Time, Percept, Object, Used, [Object|Used]) :-
             object_add(Object, Type, Pose, Time, Props)
         )
     ).
+
+% A percept with a name is of a part of the semantic map (a door, a drawer, a device).
+percept_name(Percept, Name) :-
+    is_dict(Percept),
+    get_dict(name, Percept, Name0),
+    janus_value(Name0, Name),
+    Name \== none, Name \== null, Name \== 'None', Name \== ''.
+
+named_percept(Percept) :-
+    percept_name(Percept, _).
+
+part_update(Percept) :-
+    percept_name(Percept, Name),
+    percept_properties(Percept, Pairs),
+    part_percept(Name, Pairs).
 
 percept_key(Percept, Key, Value) :-
     (   get_dict(Key, Percept, Value0)

@@ -233,4 +233,15 @@ test(fallen_is_dirty, true(S-S2 == dirty-dirty)) :-
     belief_percepts([F2], 2.0, [Fork]),
     object_property(Fork, status, S2).
 
+% In one frame with the drawer pulled out and the fork in it, the fork is the one
+% believed inside (the drawer's percept moves it first), not a second fork.
+test(drawer_and_contents_in_one_frame, true(Os == [fork_1])) :-
+    fresh,
+    percept(fork, [2.0, 3.53, 0.70, 0.0], _{status: clean}, F),
+    belief_percepts([F], 1.0, [fork_1]),
+    percept(fork, [2.0, 3.23, 0.70, 0.0], _{status: clean}, F2),
+    belief_percepts([F2, _{type: drawer, pose: [2.0, 3.0, 0.72], properties: _{opening: 0.3}, name: drawer}],
+                    2.0, _),
+    findall(O, believed_object(O), Os).
+
 :- end_tests(beliefs).
