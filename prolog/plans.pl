@@ -44,8 +44,16 @@ executive interprets it as data.
     ...
 */
 
-:- multifile plan/2, holds/1.
-:- discontiguous plan/2, holds/1.
+:- multifile plan/2, holds/1, outcome_goal/1.
+:- discontiguous plan/2, holds/1, outcome_goal/1.
+
+
+%!  outcome_goal(?GoalName) is nondet.
+%
+%   holds/1 of goals named GoalName states the goal's whole outcome (a thing where it
+%   should be, a door closed), not a part of it (an entity in the hand, not yet out of
+%   the cupboard): such a goal that holds after a failure needs no recovery
+%   (multifile, declared beside the holds/1 clauses).
 
 %!  plan(?Goal, ?Slots) is nondet.
 %

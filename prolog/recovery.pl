@@ -19,8 +19,9 @@ answered by the first recovery of its kind whose budget the attempt (the failure
 that kind so far, in this invocation of the plan) has not used up: retry the plan after
 Plan, return (swallow the failure), or propagate it after Plan.  Without one, the
 failure propagates to the parent plan, which may know better: the carrying plan dries
-a wet gripper when picking up failed to grip twice.  A goal that holds all the same
-needs no recovery and returns.
+a wet gripper when picking up failed to grip twice.  A goal whose holds/1 states its
+whole outcome (plans:outcome_goal/1) and that holds all the same needs no recovery and
+returns.
 
     ?- recovery_decision(entity_opened(cupboard), _{kind: "container_stuck"}, 1, D).
     D = retry(seq([])).
@@ -64,7 +65,9 @@ recovery_decision(Goal, Recoveries, Failure, Attempt, Decision) :-
     format(string(GoalText), "~q", [Goal]),
     failure_context(Failure, Attempt, Context),
     beliefs:failure_report(Failure.put(_{goal: GoalText, context: Context})),
-    (   catch(plans:goal_holds(Goal), _, fail)
+    (   functor(Goal, Name, _),
+        plans:outcome_goal(Name),
+        catch(plans:goal_holds(Goal), _, fail)
     ->  Decision = return                 % achieved all the same: nothing to recover
     ;   member(recovery(Kind, Budget, Action), Recoveries),
         Attempt =< Budget

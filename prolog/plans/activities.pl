@@ -6,7 +6,7 @@
     S = cover_placed.
 */
 
-:- multifile plans:plan/2, plans:holds/1.
+:- multifile plans:plan/2, plans:holds/1, plans:outcome_goal/1.
 
 plans:plan(set_the_table(Persons),
     plan{ level: activity,
@@ -28,6 +28,7 @@ plans:plan(cover_placed(Person, Type),
           description: "Put an entity of a kind at a person's cover on the table."
         }).
 
+plans:outcome_goal(cover_placed).
 plans:holds(cover_placed(Person, Type)) :-
     heuristics:cover_item_placed(Person, Type).
 

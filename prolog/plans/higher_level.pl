@@ -10,7 +10,7 @@ goals prepare the world (open the cupboard) and stabilise it afterwards (close i
     P = [enclosing_entity_opened(_E, _C)].
 */
 
-:- multifile plans:plan/2, plans:holds/1.
+:- multifile plans:plan/2, plans:holds/1, plans:outcome_goal/1.
 
 % The paper's perceive goal: use the designator's reference if it is still valid, else
 % look from here, then at the places where such things are usually kept.
@@ -231,6 +231,13 @@ plans:plan(entity_closed(Container),
 
 plans:holds(entity_perceived(Entity)) :-
     heuristics:designator_has_reference(Entity).
+plans:outcome_goal(location_cleared).
+plans:outcome_goal(entity_transported).
+plans:outcome_goal(entity_placed_at_location).
+plans:outcome_goal(entity_opened).
+plans:outcome_goal(entity_closed).
+plans:outcome_goal(deferred_containers_closed).
+
 plans:holds(location_cleared(Location, Entity)) :-
     \+ heuristics:location_litter(Location, Entity, _, _).
 plans:holds(entity_transported(Entity, Location)) :-
