@@ -4,7 +4,7 @@
 :- use_module(library(lists), [member/2]).
 :- use_module(designators).
 :- use_module(designators/entities, [entity_radius/2]).
-:- use_module(designators/locations, [location_contains/2, location_obstructions/3]).
+:- use_module(designators/locations, [location_contains/2, location_obstructions/3, standing_on/2]).
 :- use_module(designators/trajectories, [pre_grasp_point/5]).
 :- use_module(beliefs).
 :- use_module(semantic_map).
@@ -565,7 +565,7 @@ location_free([X, Y, Z], Entity) :-
          Other \== Object,
          \+ hand_holding(_, Other),
          object_pose(Other, [OX, OY, OZ|_]),
-         abs(OZ - Z) < 0.25,
+         standing_on(OZ, Z),
          entity_radius(Other, RO),
          hypot(OX - X, OY - Y, D),
          D < R + RO

@@ -4,7 +4,8 @@
             cover_layout/3,             % ?Class, ?Lateral, ?Inward
             cover_location/3,           % +Seat, +Entity, -[X, Y, Z]
             location_contains/2,        % +Properties, +Object
-            location_obstructions/3     % +Properties, -Point, -Objects
+            location_obstructions/3,    % +Properties, -Point, -Objects
+            standing_on/2               % +CentreZ, +SurfaceZ
           ]).
 :- use_module(library(error), [existence_error/2, domain_error/2]).
 :- use_module(library(lists), [member/2, append/3]).
@@ -296,10 +297,19 @@ spot_free(Entity, Clearance, spot([X, Y, Z], Place, _)) :-
     \+ ( objects_at(Place, Other),
          Other \== Entity,
          object_pose(Other, [OX, OY, OZ, _]),
-         abs(OZ - Z) < 0.25,
+         standing_on(OZ, Z),
          entity_radius(Other, R),
          (OX-X)**2 + (OY-Y)**2 < (Clearance + R)**2
        ).
+
+%!  standing_on(+CentreZ, +SurfaceZ) is semidet.
+%
+%   A thing whose middle is at CentreZ stands on a surface at SurfaceZ (its middle a
+%   little above it), not below it in a drawer nor high above it on a board.
+
+standing_on(CZ, Z) :-
+    CZ > Z - 0.03,
+    CZ - Z < 0.3.
 
 cost_order(Props, Spots, Ordered) :-
     (   memberchk(near(N), Props)
@@ -386,7 +396,7 @@ location_obstructions(Props, Point, Objects) :-
             ( objects_at(Place, Other),
               Other \== Entity,
               object_pose(Other, [OX, OY, OZ, _]),
-              abs(OZ - Z) < 0.25,
+              standing_on(OZ, Z),
               entity_radius(Other, R),
               (OX-X)**2 + (OY-Y)**2 < (Clearance + R)**2
             ),
