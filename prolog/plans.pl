@@ -174,8 +174,15 @@ default_slot(subgoals, seq([])).
 
 goal_holds(Goal) :-
     must_be(callable, Goal),
-    catch(holds(Goal), error(existence_error(object, _), _), fail),   % a thing believed no more
+    catch(holds(Goal), Error, not_holding(Error)),
     !.
+
+% A goal about a thing believed no more, or whose test finds no value (a designator
+% without a reference), does not hold; other errors are errors.
+not_holding(error(existence_error(object, _), _)) :- !, fail.
+not_holding(plan_failure(_, _)) :- !, fail.
+not_holding(Error) :-
+    throw(Error).
 
 %!  plan_slot(?GoalName, ?Slot, ?Value) is nondet.
 %
