@@ -9,7 +9,7 @@
             content_boiling/1,          % +Container
             content_cooked/1,           % +Container
             stirring_tool/1,            % -Designator
-            stirring_circle/7,          % +Container, +Hand, -Pose, -Look, -Above, -Circle, -Aside
+            stirring_circle/7,          % +Container, +Hand, -Pose, -Look, -Above, -Circle, -Asides
             holding_hand/2,             % +Entity, -Hand
             pouring_pose/6,             % +From, +To, +Hand, -Pose, -Above, -Turn
             pouring_approach/3,         % +Pose, +Above, -Near
@@ -102,16 +102,17 @@ content_cooked(Container) :-
 stirring_tool(Tool) :-
     heuristics:designator_id(some(entity, [type(wooden_spoon)]), Tool).
 
-%!  stirring_circle(+Container, +Hand, -Pose, -Look, -Above, -Circle, -Aside) is det.
+%!  stirring_circle(+Container, +Hand, -Pose, -Look, -Above, -Circle, -Asides) is det.
 %
 %   Where to stand to stir the content of the container with Hand (a step nearer than
 %   usual: the hand works high above the worktop), the point the camera watches (the
 %   container's opening), a circle of points for the hand that holds the wooden spoon,
-%   the point above the container to start from, and a point beside it (to the hand's
-%   side) where the arm is out of the camera's view of the container. The spoon is held
-%   flat from above, so the circle is as low as keeps it clear of the container's rim.
+%   the point above the container to start from, and points beside it (to the hand's
+%   side, the farthest first) where the arm is out of the camera's view of the
+%   container: the arm goes to the first it reaches. The spoon is held flat from above,
+%   so the circle is as low as keeps it clear of the container's rim.
 
-stirring_circle(Container, Hand, Pose, [X, Y, ZT], [X, Y, ZA], Circle, [AX, AY, ZA]) :-
+stirring_circle(Container, Hand, Pose, [X, Y, ZT], [X, Y, ZA], Circle, Asides) :-
     entity_object_now(Container, Object),
     object_pose(Object, [X, Y, Z|_]),
     (   object_property(Object, size, [_, _, H]) -> true ; H = 0.14 ),
@@ -124,9 +125,14 @@ stirring_circle(Container, Hand, Pose, [X, Y, ZT], [X, Y, ZA], Circle, [AX, AY, 
     maplist(circle_point(X, Y, ZS, 0.04), Is, Circle),
     Pose = [_, _, Yaw],
     heuristics:robot_parameter(stir_aside, D),
-    (   Hand == left -> Side = D ; Side is -D ),
-    AX is X - sin(Yaw)*Side,
-    AY is Y + cos(Yaw)*Side.
+    (   Hand == left -> Sign = 1 ; Sign = -1 ),
+    findall([AX, AY, AZ],
+            ( member(F-DZ, [1.0-0.0, 0.75-0.0, 1.0-0.1, 0.5-0.1]),
+              Side is Sign*D*F,
+              AX is X - sin(Yaw)*Side,
+              AY is Y + cos(Yaw)*Side,
+              AZ is ZA + DZ ),
+            Asides).
 
 circle_point(X, Y, Z, R, I, [PX, PY, Z]) :-
     A is I*pi/4,
