@@ -7,6 +7,7 @@ why this is used instead of OMPL.
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
+from functools import lru_cache
 
 import numpy as np
 
@@ -14,12 +15,23 @@ Config = np.ndarray
 ESCAPE = 0.2
 
 
+@lru_cache(maxsize=256)
+def _coarse_to_fine(steps: int) -> tuple[int, ...]:
+    """1..steps, the last first and then by halving the gaps, so that an edge into an
+    obstacle meets it after a few checks rather than after half of them on average."""
+    order, gaps = [steps] if steps else [], [(0, steps)]
+    while gaps:
+        lo, hi = gaps.pop(0)
+        if hi - lo > 1:
+            mid = (lo + hi) // 2
+            order.append(mid)
+            gaps += [(lo, mid), (mid, hi)]
+    return tuple(order)
+
+
 def _edge_free(a: Config, b: Config, valid: Callable[[Config], bool], resolution: float) -> bool:
     steps = int(np.ceil(np.max(np.abs(b - a)) / resolution))
-    for k in range(1, steps + 1):
-        if not valid(a + (b - a) * (k / steps)):
-            return False
-    return True
+    return all(valid(a + (b - a) * (k / steps)) for k in _coarse_to_fine(steps))
 
 
 class _Tree:
