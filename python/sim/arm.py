@@ -2,8 +2,10 @@
 
 IK is PyBullet's calculateInverseKinematics on the wrist link, refined by re-solving
 from its own answer and verified by forward kinematics; a target it cannot meet within
-1 cm and about 6 degrees is unreachable. Every check that teleports joints restores them
-before returning, so it can run between physics steps.
+1 cm and about 6 degrees is unreachable. Collisions are checked in python-fcl against a
+copy of the scene that is brought up to date once a query (`collision_world`), and a
+collision-free IK solution is kept until something in the scene moves. Every check that
+teleports joints restores them before returning, so it can run between physics steps.
 """
 from __future__ import annotations
 
@@ -16,17 +18,26 @@ import numpy as np
 import pybullet as p
 
 from . import b21_model as model
+from .collision_world import ArmSolids, Query, Scene, Tolerances, clearance, compose
 from .goals import GoalError
 from .planner import rrt_connect
-from .robot_model import GRASP_OFFSET, RobotModel
+from .robot_model import ARMS, GRASP_OFFSET, RobotModel
+from .values import LinkPose
 
 if TYPE_CHECKING:
     from .gripper import Hands
 
 POSITION_TOLERANCE = 0.01
-MARGIN = 0.008
-TOUCH_DEPTH = 0.005  # how far fingers may press into what they touched when a check began
+# The arm must not touch fixed things (margin 0); fingers may press touch_depth into what
+# they touched when a query began (the object about to be grasped, a door just let go), so
+# that a motion can start in contact but not sweep through it, and the whole arm may brush
+# loose things as deep. The whole-scene contact query this replaces kept 8 mm from
+# everything, but it did not see things at rest while the robot rested too, and the plans
+# were made with it: with an 8 mm margin here the cupboard path of a wet gripper finds no
+# hand for its cup.
+TOLERANCES = Tolerances(margin=0.0, touch_depth=0.005, held_depth=0.002, pressed_down=-0.7)
 GOOD_CLEARANCE = 0.03
+SOLUTIONS_KEPT = 4096
 ANGLE_TOLERANCE = 0.1
 IDLE = model.IDLE
 SEEDS = ((0.0, -0.4, 0.0, 1.8, 0.0, -1.4, 0.0), (0.0, 0.0, 1.57, 1.2, 0.0, 0.0, 0.0), (0.0, 0.0, -1.57, 1.2, 0.0, 0.0, 0.0),
@@ -98,6 +109,23 @@ class ArmKinematics:
         self.rng = rng
         self.rest = [0.0] * len(robot.movable)
         self.ranges = [u - lo for lo, u in zip(robot.lower, robot.upper)]
+        self.scene = Scene(robot.client, robot.body)
+        self.solids = {arm: ArmSolids(robot.client, robot.body, robot.path, robot.link_index, robot.arms[arm].links,
+                                      robot.arms[arm].fingers, TOLERANCES) for arm in ARMS}
+        self._query: Query | None = None
+        self._solutions: dict[tuple, tuple[float, ...] | None] = {}
+
+    def query(self, arm: str) -> Query:
+        """The scene brought up to date for a query of `arm`: its held body apart, and the
+        bodies its fingers touch now (and a door or drawer it holds) apart."""
+        self.scene.sync(frozenset(self.obstacles()))
+        grasp = self.hands.grasps.get(arm)
+        held = self.hands.held_body(arm)
+        touched = frozenset(self.hands.touching_bodies(arm) | ({grasp.body} if grasp is not None and held is None else set()))
+        last = self._query
+        if last is None or (last.version, last.held, last.touched_bodies) != (self.scene.version, held, touched):
+            self._query = Query(self.scene, held, touched, TOLERANCES)
+        return self._query
 
     def _solve_once(self, arm: str, position: Sequence[float], orientation: Sequence[float],
                     rest: Sequence[float]) -> tuple[float, ...]:
@@ -133,15 +161,6 @@ class ArmKinematics:
                 or orientation_error(pose.orientation, orientation) > ANGLE_TOLERANCE):
             return None
         return q
-
-    def _clearance(self, arm: str) -> float:
-        """Smallest distance (up to 0.1 m) from the arm's links to the static bodies."""
-        best = 0.1
-        for body in self.obstacles():
-            for c in p.getClosestPoints(self.robot.body, body, 0.1, physicsClientId=self.client):
-                if c[3] in self.robot.arms[arm].links:
-                    best = min(best, c[8])
-        return best
 
     def _elbow_seeds(self, arm: str, position: Sequence[float],
                      orientation: Sequence[float]) -> list[tuple[float, ...]]:
@@ -181,7 +200,9 @@ class ArmKinematics:
         Without collision checking, the solution nearest `seed` (or the current angles).
         With it, IK starts from the seed, from preset arm shapes (elbow out, in, down) and
         from a few random angles; of the accurate, collision-free solutions the one with
-        the most clearance from the furniture wins, or the first (nearest the seed) with GOOD_CLEARANCE.
+        the most clearance from the furniture wins, or the first (nearest the seed) with
+        GOOD_CLEARANCE. A collision-free answer is kept for the same question until the
+        scene changes.
         """
         robot = self.robot
         arm_idx = robot.arms[arm]
@@ -191,22 +212,40 @@ class ArmKinematics:
         try:
             if not collision_free:
                 return self._converge(arm, first, position, orientation)
-            touched = self.hands.touching_bodies(arm)
-            starts = [first, *self._elbow_seeds(arm, position, orientation), *SEEDS, *(tuple(self.rng.uniform(arm_idx.lower, arm_idx.upper)) for _ in range(randoms))]
+            query = self.query(arm)
+            # The random starts are drawn whether or not the answer is kept, so that a kept
+            # answer leaves the random numbers of everything after it as they were.
+            randomised = [tuple(self.rng.uniform(arm_idx.lower, arm_idx.upper)) for _ in range(randoms)]
+            key = (self._question(arm, first, query), tuple(position), tuple(orientation), randoms)
+            if key in self._solutions:
+                return self._solutions[key]
+            starts = [first, *self._elbow_seeds(arm, position, orientation), *SEEDS, *randomised]
             best, best_clearance = None, -1.0
             for start in starts:
                 q = self._converge(arm, start, position, orientation)
-                if q is None or self._colliding(arm, touched):
+                if q is None or self._colliding(arm, query):
                     continue
-                clearance = self._clearance(arm)
-                if clearance > best_clearance + 1e-3:
-                    best, best_clearance = q, clearance
+                clear = clearance(self.scene, self.solids[arm], TOLERANCES.margin)
+                if clear > best_clearance + 1e-3:
+                    best, best_clearance = q, clear
                 if best_clearance >= GOOD_CLEARANCE:
                     break
+            if len(self._solutions) >= SOLUTIONS_KEPT:
+                self._solutions.clear()
+            self._solutions[key] = best
             return best
         finally:
-            for j, q0, v0 in zip(arm_idx.joints, saved, velocities):
-                p.resetJointState(robot.body, j, q0, v0, physicsClientId=self.client)
+            robot.set_arm(arm, saved, velocities)
+
+    def _question(self, arm: str, first: Sequence[float], query: Query) -> tuple:
+        """What a collision-free IK answer depends on besides its target: the arm and its
+        first start, the robot's base and fingers, what the hand holds and touches, and the
+        scene's version."""
+        base = p.getBasePositionAndOrientation(self.robot.body, physicsClientId=self.client)
+        fingers = self.robot.joint_positions(self.robot.arms[arm].fingers)
+        grasp = self.hands.grasps.get(arm)
+        return (arm, query.version, query.held, query.touched_bodies, tuple(round(q, 6) for q in first), base,
+                tuple(round(f, 5) for f in fingers), None if grasp is None else grasp.relative)
 
     def cartesian(self, arm: str, start: Sequence[float], goal: Sequence[float],
                   orientation: Callable[[float], Sequence[float]], seed: Sequence[float],
@@ -229,43 +268,23 @@ class ArmKinematics:
             out.append(np.array(q))
         return out
 
-    def _colliding(self, arm: str, touched: set[int]) -> bool:
-        """True if the arm (at its current teleported joints) or what it holds hits an obstacle.
-
-        The fingers may touch `touched` (what they touched before the check began: the object
-        about to be grasped, a door just let go) up to TOUCH_DEPTH deep, so that a motion can
-        start in contact but not sweep through it; every other link must keep clear of it."""
-        held = self.hands.held_body(arm)
-        moved = self.hands.place_held(arm) if held is not None else None
-        try:
-            p.performCollisionDetection(physicsClientId=self.client)
-            links, fingers = self.robot.arms[arm].links, self.robot.arms[arm].fingers
-            for c in p.getContactPoints(bodyA=self.robot.body, physicsClientId=self.client):
-                if c[3] not in links or c[2] in (held, self.robot.body) or c[8] >= MARGIN:
-                    continue
-                if not (c[3] in fingers and c[2] in touched and c[8] > -TOUCH_DEPTH):
-                    return True
-            if held is not None:
-                for c in p.getContactPoints(bodyA=held, physicsClientId=self.client):
-                    if c[2] not in (self.robot.body, held) and c[8] < -0.002 and not self._supporting(c):
-                        return True
-            return False
-        finally:
-            if moved is not None:
-                self.hands.restore_held(arm, moved)
-
-    @staticmethod
-    def _supporting(contact: tuple) -> bool:
-        """A contact that pushes a held object up (it still stands where it was picked)."""
-        return contact[7][2] < -0.7
+    def _colliding(self, arm: str, query: Query) -> bool:
+        """True if the arm (at its current teleported joints) or what it holds hits something
+        (the tolerances are `TOLERANCES`, see collision_world)."""
+        grasp = self.hands.grasps.get(arm)
+        carrying = grasp is not None and query.held == grasp.body
+        wrist = self.solids[arm].place(self.robot.arms[arm].wrist if carrying else None)
+        if query.arm_colliding(self.solids[arm]):
+            return True
+        return carrying and wrist is not None and query.held_colliding(compose(wrist, LinkPose(*grasp.relative)))
 
     def config_valid(self, arm: str) -> Callable[[np.ndarray], bool]:
         """A validity test of arm configurations for the planner (restores nothing itself)."""
-        touched = self.hands.touching_bodies(arm)
+        query = self.query(arm)
 
         def valid(q: np.ndarray) -> bool:
             self.robot.set_arm(arm, q)
-            return not self._colliding(arm, touched)
+            return not self._colliding(arm, query)
         return valid
 
     def plan(self, arm: str, goal: Sequence[float]) -> list[np.ndarray] | None:
@@ -277,8 +296,7 @@ class ArmKinematics:
         try:
             return rrt_connect(saved, goal, arm_idx.lower, arm_idx.upper, self.config_valid(arm), self.rng)
         finally:
-            for j, q0, v0 in zip(arm_idx.joints, saved, velocities):
-                p.resetJointState(robot.body, j, q0, v0, physicsClientId=self.client)
+            robot.set_arm(arm, saved, velocities)
 
 
 @dataclass

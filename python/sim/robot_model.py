@@ -5,7 +5,9 @@ camera's optical frame are computed here as fixed offsets from the wrist and til
 """
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
+from pathlib import Path
 
 import pybullet as p
 
@@ -35,6 +37,7 @@ class RobotModel:
     def __init__(self, client: int, path: str, start: tuple[float, float, float]) -> None:
         self.client = client
         x, y, yaw = start
+        self.path = Path(path)
         self.body = p.loadURDF(path, [x, y, 0.0], p.getQuaternionFromEuler([0, 0, yaw]), useFixedBase=True,
                                physicsClientId=client)
         joints: dict[str, int] = {}
@@ -94,7 +97,10 @@ class RobotModel:
                                                      physicsClientId=self.client)
         return LinkPose(tuple(position), tuple(orientation))  # type: ignore[arg-type]
 
-    def set_arm(self, arm: str, angles: tuple[float, ...] | list[float]) -> None:
-        """Teleport an arm's joints (for IK and collision checks inside a saved state)."""
-        for j, q in zip(self.arms[arm].joints, angles):
-            p.resetJointState(self.body, j, q, 0.0, physicsClientId=self.client)
+    def set_arm(self, arm: str, angles: Sequence[float], velocities: Sequence[float] | None = None) -> None:
+        """Teleport an arm's joints, at rest or at the given velocities (for IK and collision
+        checks inside a saved state, and to put the arm back after them)."""
+        joints = self.arms[arm].joints
+        speeds = [0.0] * len(joints) if velocities is None else velocities
+        p.resetJointStatesMultiDof(self.body, joints, targetValues=[[float(q)] for q in angles],
+                                   targetVelocities=[[float(v)] for v in speeds], physicsClientId=self.client)
