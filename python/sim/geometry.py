@@ -1,13 +1,16 @@
 """The geometric oracle the knowledge base calls through janus py_call.
 
 Plain Python types in and out (floats, str, bool), so that janus converts them without
-help. Every question that moves the robot does so inside a saved-and-restored state.
+help. A question moves nothing but the robot: the kinematics put the arm joints they try
+back themselves, and a question from another base pose puts the base back after it (a
+PyBullet saveState of the whole kitchen costs more than the question).
 """
 from __future__ import annotations
 
+import contextlib
 import functools
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from typing import TYPE_CHECKING, Any, TypeVar
 
 from .arm import grasp_orientation
@@ -70,17 +73,26 @@ class GeometryOracle:
         if arm not in ("left", "right") or grasp not in ("top", "side"):
             return False
         yaw = robot.base_pose().yaw
-        with self.sim.saved_state():
-            q = robot.kinematics.solve(arm, list(point), grasp_orientation(grasp, yaw), collision_free=collision_free)
+        q = robot.kinematics.solve(arm, list(point), grasp_orientation(grasp, yaw), collision_free=collision_free)
         return q is not None
 
     def _from_base(self, base: tuple[float, float, float], question: Callable[[], bool]) -> bool:
         """A question asked with the base teleported to `base` (False where it cannot stand)."""
         if not self.base_pose_free(base[0], base[1]):
             return False
-        with self.sim.saved_state():
-            self.sim.robot.set_base(float(base[0]), float(base[1]), float(base[2]), (0.0, 0.0, 0.0))
+        with self._base_at(float(base[0]), float(base[1]), float(base[2])):
             return question()
+
+    @contextlib.contextmanager
+    def _base_at(self, x: float, y: float, yaw: float) -> Iterator[None]:
+        """The robot's base teleported for a question, and back where it was, at rest, after it."""
+        robot = self.sim.robot
+        here = robot.base_pose()
+        robot.set_base(x, y, yaw, (0.0, 0.0, 0.0))
+        try:
+            yield
+        finally:
+            robot.set_base(*here, velocity=(0.0, 0.0, 0.0))
 
     @_timed
     def base_pose_free(self, x: float, y: float) -> bool:
