@@ -80,10 +80,14 @@ plans:plan(entity_picked_up(Entity0, Requested),
                                            achieve(entity_perceived(Entity)) ]))),
                       recovery(navigation_blocked, 2,
                                retry(seq([achieve(arms_idle), achieve(robot_backed_off(0.15))]))),
-                      % no trajectory reaches the entity where it is believed: look again
+                      % no trajectory reaches the entity where it is believed, or the
+                      % gripped entity cannot be lifted out: let go of it, take the arm
+                      % back, look again
                       recovery(location_unreachable, 2,
-                               retry(seq([ tell(hands_checked), tell(object_moved(Entity)),
-                                           achieve(arms_idle), achieve(entity_perceived(Entity)) ]))) ],
+                               retry(seq([ tell(hands_checked), tell(entity_released(Entity)),
+                                           achieve(empty_grippers_opened),
+                                           tell(object_moved(Entity)), achieve(arms_idle),
+                                           achieve(entity_perceived(Entity)) ]))) ],
           description: "Search the entity described by the designator. If it is already gripped do nothing; otherwise grip and lift it at a suitable location."
         }).
 
