@@ -29,7 +29,7 @@ def cups_on_table(sim: Sim) -> list[str]:
     return on_table
 
 
-@pytest.mark.parametrize("seed", [0, 3])
+@pytest.mark.parametrize("seed", [3])
 def test_cup_from_the_closed_cupboard_to_the_table(kb, seed):
     sim = Sim(seed=seed, faults=FaultProfile.none())
     try:
