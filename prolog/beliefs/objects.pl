@@ -167,17 +167,7 @@ object_update(Object, Type, [X, Y, Z, Yaw], Time, Props) :-
            ;   once(retract(class_member_(C, Object))),
                asserta(class_member_(C, Object))
            )),
-    point_cell(X0, Y0, Key0),
-    point_cell(X, Y, Key),
-    (   Key0 == Key
-    ->  true
-    ;   once(retract(cell_(Key0, Object))),
-        assertz(cell_(Key, Object))
-    ),
-    (   holding_(_, Object, _)
-    ->  true
-    ;   set_place(Object, [X, Y, Z])
-    ).
+    moved_in_index(Object, X0, Y0, [X, Y, Z]).
 :- det(object_add/5).
 :- det(object_update/5).
 
@@ -268,6 +258,12 @@ object_placed(Object, [X, Y, Z], Height) :-
     once(retract(belief_(Object, Type, X0, Y0, _, Yaw, _))),
     CZ is Z + Height/2,
     assertz(belief_(Object, Type, X, Y, CZ, Yaw, Now)),
+    moved_in_index(Object, X0, Y0, [X, Y, CZ]).
+:- det(object_placed/3).
+
+% The spatial hash and the place of Object, believed at [X, Y, Z] now and at X0, Y0
+% before (a held object keeps its place in the hand).
+moved_in_index(Object, X0, Y0, [X, Y, Z]) :-
     point_cell(X0, Y0, Key0),
     point_cell(X, Y, Key),
     (   Key0 == Key
@@ -277,23 +273,15 @@ object_placed(Object, [X, Y, Z], Height) :-
     ),
     (   holding_(_, Object, _)
     ->  true
-    ;   set_place(Object, [X, Y, CZ])
+    ;   set_place(Object, [X, Y, Z])
     ).
-:- det(object_placed/3).
 
 object_shifted(Object, DX, DY) :-
     once(retract(belief_(Object, Type, X0, Y0, Z, Yaw, Seen))),
     X is X0 + DX,
     Y is Y0 + DY,
     assertz(belief_(Object, Type, X, Y, Z, Yaw, Seen)),
-    point_cell(X0, Y0, Key0),
-    point_cell(X, Y, Key),
-    (   Key0 == Key
-    ->  true
-    ;   once(retract(cell_(Key0, Object))),
-        assertz(cell_(Key, Object))
-    ),
-    set_place(Object, [X, Y, Z]).
+    moved_in_index(Object, X0, Y0, [X, Y, Z]).
 
 % A thing once seen on the floor is dirty, however clean it looks.
 set_properties(Object, Pairs) :-
