@@ -67,6 +67,7 @@ robot_parameter(pour_approach_back, 0.3).     % the held container rises this fa
 robot_parameter(pour_two_hand_short, 0.09).   % a two-hand pour: the middle held this far short of the target's, m
 robot_parameter(pour_two_hand_tilt, -1.95).   % both wrists pitched forward by this, rad
 robot_parameter(stir_aside, 0.25).            % the stirring hand drawn aside to let the camera look in, m
+robot_parameter(stir_aside_back, 0.2).        % ... and drawn back towards the robot (the arm's reach), m
 robot_parameter(camera_height, 1.45).
 robot_parameter(camera_behind_centre, 0.12).
 robot_parameter(finger_velocity, 0.05).      % m/s

@@ -108,8 +108,9 @@ stirring_tool(Tool) :-
 %   usual: the hand works high above the worktop), the point the camera watches (the
 %   container's opening), a circle of points for the hand that holds the wooden spoon,
 %   the point above the container to start from, and points beside it (to the hand's
-%   side, the farthest first) where the arm is out of the camera's view of the
-%   container: the arm goes to the first it reaches. The spoon is held flat from above,
+%   side and drawn back towards the robot, where the arm reaches them, the farthest
+%   first) where the arm is out of the camera's view of the container: the arm goes to
+%   the first it reaches. The spoon is held flat from above,
 %   so the circle is as low as keeps it clear of the container's rim.
 
 stirring_circle(Container, Hand, Pose, [X, Y, ZT], [X, Y, ZA], Circle, Asides) :-
@@ -125,12 +126,14 @@ stirring_circle(Container, Hand, Pose, [X, Y, ZT], [X, Y, ZA], Circle, Asides) :
     maplist(circle_point(X, Y, ZS, 0.04), Is, Circle),
     Pose = [_, _, Yaw],
     heuristics:robot_parameter(stir_aside, D),
+    heuristics:robot_parameter(stir_aside_back, B),
     (   Hand == left -> Sign = 1 ; Sign = -1 ),
     findall([AX, AY, AZ],
-            ( member(F-DZ, [1.0-0.0, 0.75-0.0, 1.0-0.1, 0.5-0.1]),
+            ( member(F-DZ-FB, [1.0-0.0-1.0, 0.75-0.0-1.0, 1.0-0.1-1.25, 0.5-0.0-0.75]),
               Side is Sign*D*F,
-              AX is X - sin(Yaw)*Side,
-              AY is Y + cos(Yaw)*Side,
+              Back is B*FB,
+              AX is X - sin(Yaw)*Side - cos(Yaw)*Back,
+              AY is Y + cos(Yaw)*Side - sin(Yaw)*Back,
               AZ is ZA + DZ ),
             Asides).
 

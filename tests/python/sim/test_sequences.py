@@ -164,7 +164,8 @@ def test_cup_from_cupboard_shelf_to_table(sim):
     open_door(sim)
     ok(run(sim, "base_navigate", {"x": 4.3, "y": 2.55, "yaw": FACING}))
     ok(run(sim, "camera", {"pan": 0.0, "tilt": 0.55}))
-    seen = [x for x in sim.perceive() if x.type in ("cup", "plate")]
+    # the cupboard spans x 4.0-4.6; the open shelf beside it (x 3.36-3.96) is in view too
+    seen = [x for x in sim.perceive() if x.type in ("cup", "plate") and 4.0 < x.pose[0] < 4.6]
     assert sorted(x.type for x in seen) == ["cup", "cup", "plate", "plate"]
     take_cup_from_shelf(sim)
     cup_to_table(sim)
@@ -230,7 +231,8 @@ def test_pot_with_both_hands_onto_hot_plate(sim):
     both(pot[0], pot[2], False)
     assert all(r["holding"] for r in hands(0.0, 0.05))
     both(pot[0], pot[2] + lift, False)
-    ok(run(sim, "base_navigate", {"x": 2.7 - 0.05, "y": 3.02, "yaw": FACING, "max_vel": 0.2}))
+    # beside the hot plate, clear of the handle of the drawer under it (x 2.6)
+    ok(run(sim, "base_navigate", {"x": 2.7 + 0.1, "y": 3.02, "yaw": FACING, "max_vel": 0.2}))
     both(2.7, plate_top + 0.115 + 0.005, False)
     assert not any(r["holding"] for r in hands(0.08, 0.1))
     both(2.7, plate_top + 0.115 + 0.1, False)
