@@ -81,6 +81,7 @@ robot_parameter(two_hand_lateral, -0.05).     % the base a little to the left of
 robot_parameter(carry_speed, 0.5).           % m/s, with one hand or none
 robot_parameter(two_hand_carry_speed, 0.2).
 robot_parameter(approach_height, 0.10).
+robot_parameter(entry_margin, 0.08).           % a reach into furniture ends this far in front of it, m
 robot_parameter(pose_tolerance, 0.05).
 robot_parameter(yaw_tolerance, 0.1).
 

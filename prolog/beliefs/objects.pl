@@ -360,7 +360,9 @@ object_type(Object, Type) :-
 %
 %   Pose `[X, Y, Z, Yaw]` where Object is believed to be.  An object in a hand moves
 %   with the hand: with the hand's position in the robot state (key `hand_positions`)
-%   it keeps its offset to the hand, else its offset to the robot's base.
+%   it keeps its offset to the hand, else its offset to the robot's base; both offsets
+%   are in the frame of the robot's heading, so that a thing held by its rim (a plate,
+%   a colander) turns with the robot instead of keeping its offset in the room.
 %
 %   @error existence_error(object, Object) if Object is bound but not believed.
 
@@ -375,12 +377,14 @@ object_pose(Object, Pose) :-
     ;   Pose = [X, Y, Z, Yaw]
     ).
 
-held_pose(hand(Hand, DX, DY, DZ), [_, _, _, Yaw], [X, Y, Z, Yaw]) :-
+held_pose(hand(Hand, U, V, DZ, DYaw), _, [X, Y, Z, Yaw]) :-
     hand_position(Hand, [HX, HY, HZ]),
+    robot_base_pose([_, _, BYaw]),
     !,
-    X is HX + DX,
-    Y is HY + DY,
-    Z is HZ + DZ.
+    X is HX + cos(BYaw)*U - sin(BYaw)*V,
+    Y is HY + sin(BYaw)*U + cos(BYaw)*V,
+    Z is HZ + DZ,
+    Yaw is BYaw + DYaw.
 held_pose(base(U, V, DZ, DYaw, _), [_, _, Z0, _], [X, Y, Z, Yaw]) :-
     robot_base_pose([BX, BY, BYaw]),
     !,
@@ -486,12 +490,16 @@ belief_holding(Hand, Object) :-
            )).
 :- det(belief_holding/2).
 
-grip(Hand, [X, Y, Z, _], hand(Hand, DX, DY, DZ)) :-
+grip(Hand, [X, Y, Z, Yaw], hand(Hand, U, V, DZ, DYaw)) :-
     hand_position(Hand, [HX, HY, HZ]),
+    robot_base_pose([_, _, BYaw]),
     !,
     DX is X - HX,
     DY is Y - HY,
-    DZ is Z - HZ.
+    U is cos(BYaw)*DX + sin(BYaw)*DY,
+    V is -sin(BYaw)*DX + cos(BYaw)*DY,
+    DZ is Z - HZ,
+    DYaw is Yaw - BYaw.
 grip(_, [X, Y, Z, Yaw], base(U, V, 0.0, DYaw, Z)) :-
     robot_base_pose([BX, BY, BYaw]),
     !,

@@ -1,5 +1,5 @@
 :- module(grasping_heuristics,
-          [ grip_trajectory/5,          % +Entity, +Hand, -Approach, -Grip, -Grasp
+          [ grip_trajectory/6,          % +Entity, +Hand, -Entry, -Approach, -Grip, -Grasp
             two_hand_grip/6,            % +Entity, -LeftApproach, -RightApproach, -LeftGrip, -RightGrip, -Grasps
             lift_position/4,            % +Entity, +Hand, -Position, -Grasp
             held_grasp/3,               % +Object, +Hand, -Grasp
@@ -16,7 +16,7 @@
 :- use_module('../designators/entities', [entity_radius/2]).
 :- use_module('../beliefs', [object_pose/2, object_location/2, robot_base_pose/1]).
 :- use_module('../ontology', [object_property/3]).
-:- use_module('../semantic_map', [furniture/2, furniture_size/2]).
+:- use_module('../semantic_map', [furniture/2, furniture_size/2, furniture_pose/2]).
 
 /** <module> Heuristics of gripping, lifting, carrying and putting down
 
@@ -35,15 +35,21 @@ robot_parameter/2, ...) are called in module heuristics, which imports this modu
 % ---------------------------------------------------------------------------------------
 % Gripping
 
-%!  grip_trajectory(+Entity, +Hand, -Approach, -Grip, -Grasp) is det.
+%!  grip_trajectory(+Entity, +Hand, -Entry, -Approach, -Grip, -Grasp) is det.
 %
 %   The pre-grasp and grip points and the grasp (top or side) from the trajectory
-%   designator. The grip's height above the object's centre is remembered, so that the
-%   entity can be put down at the same height above a surface.
+%   designator, and the point the planned reach ends at: for a top grasp, Entry is the
+%   pre-grasp point drawn out in front of the furniture the entity is in (a shelf
+%   under a board), so that the hand goes in in a straight line over what stands
+%   there instead of on a planned path that may brush a thin plate off the board.
+%   Entry is Approach for a side grasp (its approach is straight in already, and a
+%   longer straight reach keeps the elbow low, under the board's edge) and where the
+%   pre-grasp point is outside. The grip's height above the object's centre is
+%   remembered, so that the entity can be put down at the same height above a surface.
 %
 %   @throws plan_failure(location_unreachable, Context) if no trajectory reaches it.
 
-grip_trajectory(Entity, Hand, Approach, Grip, Grasp) :-
+grip_trajectory(Entity, Hand, Entry, Approach, Grip, Grasp) :-
     heuristics:entity_object(Entity, Object),
     (   designator_solution(some(trajectory, [collision_free, gripable_at(Object), reachable_with(Hand)]), T)
     ->  get_dict(approach, T, Approach),
@@ -51,9 +57,31 @@ grip_trajectory(Entity, Hand, Approach, Grip, Grasp) :-
         get_dict(grasp, T, Type),
         get_dict(yaw, T, Yaw),
         Grasp = grasp(Type, Yaw),
+        entry_point(Type, Object, Approach, Entry),
         record_grip(Object, Hand, Grasp, Grip)
     ;   heuristics:throw_failure(location_unreachable, _{entity: Object, hand: Hand})
     ).
+
+%   Out of the furniture the object is in, along the robot's heading (it stands facing
+%   the furniture's front): the pre-grasp point moved back to entry_margin in front of
+%   the front face.
+entry_point(top, Object, Approach, Entry) :-
+    object_location(Object, in(F)),
+    furniture_pose(F, [FX, FY, _]),
+    furniture_size(F, [Depth|_]),
+    robot_base_pose([_, _, Heading]),
+    !,
+    heuristics:robot_parameter(entry_margin, Margin),
+    Approach = [AX, AY, AZ],
+    UX is cos(Heading), UY is sin(Heading),
+    Inside is (AX - FX)*UX + (AY - FY)*UY + Depth/2,
+    (   Inside > -Margin
+    ->  Back is Inside + Margin,
+        EX is AX - UX*Back, EY is AY - UY*Back,
+        Entry = [EX, EY, AZ]
+    ;   Entry = Approach
+    ).
+entry_point(_, _, Approach, Approach).
 
 %!  two_hand_grip(+Entity, -LeftApproach, -RightApproach, -LeftGrip, -RightGrip,
 %!                -Grasps) is det.

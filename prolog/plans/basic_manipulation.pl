@@ -71,18 +71,18 @@ plans:plan(entity_gripped(Entity, Hand),
           inputs: [entity-Entity, hand-Hand],
           heuristics: [ gripping_hand(Entity, Hand),
                         one_hand(Hand),
-                        grip_trajectory(Entity, Hand, Approach, Grip, Grasp),
+                        grip_trajectory(Entity, Hand, Entry, Approach, Grip, Grasp),
                         closing_velocity(Entity, Velocity),
                         gripping_end_velocity(Entity, EndVelocity) ],
           subgoals: seq([ achieve(gripper_opened(Hand)),
-                          achieve(hand_at_pose(Hand, Approach, Grasp)),
-                          achieve(hand_at_pose_via(Hand, Grip, Grasp, [])),
+                          achieve(hand_at_pose(Hand, Entry, Grasp)),
+                          achieve(hand_at_pose_via(Hand, Grip, Grasp, [Approach])),
                           achieve(hand_gripping_with_end_vel(Hand, Velocity, EndVelocity)),
                           tell(belief_holding(Hand, Entity)) ]),
           recover: [grip_failure],
           recovery: [ recovery(grip_failure, 1,
                                propagate(seq([tell(belief_released(Hand)), achieve(arms_idle)]))) ],
-          description: "Grip the entity with one hand: reach it on a collision-free trajectory and close the fingers on it."
+          description: "Grip the entity with one hand: reach in front of it on a collision-free trajectory, go in and to it in straight lines, and close the fingers on it."
         }).
 
 % entity_gripped, with both hands, for entities too large or heavy for one.

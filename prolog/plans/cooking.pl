@@ -67,13 +67,13 @@ plans:plan(content_stirred_with(Container, Tool, Condition),
                           pursue([ wait_for(believed(Condition)),
                                    loop(seq([ achieve(hand_at_pose_via(Hand, Above, top, Circle)),
                                               try_in_order([ try_each(member(Aside, Asides),
-                                                                      achieve(hand_at_pose(Hand, Aside, top))),
+                                                                      achieve(hand_at_pose_via(Hand, Aside, top, []))),
                                                              seq([]) ]),
                                               try_in_order([perceive(Container), seq([])]),
-                                              achieve(hand_at_pose(Hand, Above, top)) ])) ]),
+                                              achieve(hand_at_pose_via(Hand, Above, top, [])) ])) ]),
                           achieve(hand_at_pose(Hand, Above, top)),
                           achieve(entity_retracted(Tool, Hand)) ]),
-          description: "Stand at the container and stir with the tool in hand, round and round, until the condition holds; after each round the arm is drawn aside and the robot looks in (the arm hides the container while it stirs); then the tool is carried beside the robot."
+          description: "Stand at the container and stir with the tool in hand, round and round, until the condition holds; after each round the arm is drawn aside in a straight line, high above the rim, and the robot looks in (the arm hides the container while it stirs); then the tool is carried beside the robot."
         }).
 
 plans:plan(content_transfilled(From0, To0),

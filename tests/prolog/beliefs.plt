@@ -137,6 +137,22 @@ test(released_object_stays_on_table, Place == on(table)) :-
     hand_free(right),
     object_location(cup_1, Place).
 
+% A plate gripped by its rim, 0.1 m ahead of the hand, is 0.1 m ahead of it still after
+% the robot turned a quarter: its offset turns with the robot, not kept in the room.
+test(held_by_the_rim_turns_with_the_robot) :-
+    fresh,
+    percept(plate, [4.3, 3.68, 0.52, 0.0], _{colour: blue, status: clean}, P),
+    belief_percepts([P], 1.0, [Plate]),
+    robot_state_update(_{time: 1.0, base: [4.3, 3.0, 1.5708],
+                         hand_positions: _{right: [4.3, 3.58, 0.54]}}),
+    belief_holding(right, Plate),
+    robot_state_update(_{time: 2.0, base: [3.5, 1.2, 3.1416],
+                         hand_positions: _{right: [3.14, 1.2, 0.84]}}),
+    object_pose(Plate, [X, Y, _, Yaw]),
+    assertion(abs(X - 3.04) < 1.0e-3),
+    assertion(abs(Y - 1.2) < 1.0e-3),
+    assertion(abs(Yaw - 1.5708) < 1.0e-3).
+
 test(both_hands_hold) :-
     cups(_),
     belief_holding(both, cup_1),
