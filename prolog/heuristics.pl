@@ -362,20 +362,27 @@ reachable_grip_standing_pose(Entity, Hand, Pose, Shift) :-
     member(Nearer, [0.0, Step]),
     standing_pose_for_point([X, Y], Hand, Nearer, Pose0, Shift0),
     member(Along, [0.0, 0.12, -0.12, 0.24, -0.24]),
-    along_face(Pose0, Along, Pose),
+    (   closed_container(Entity, _) -> Scene = opened ; Scene = now ),
+    along_face(Pose0, Along, Scene, Pose),
     Shift is Shift0 + abs(Along),
     clear_of_open_doors(Pose),
     clear_of_closed_container_door(Entity, Pose),
     grip_reachable_from(Entity, Hand, Pose), !.
 
-%   along_face(+Pose0, +Along, -Pose): Pose0 moved Along metres to its left (a free
-%   floor for the base where it moved at all).
-along_face(Pose, 0.0, Pose) :- !.
-along_face([X0, Y0, Yaw], Along, [X, Y, Yaw]) :-
+%   along_face(+Pose0, +Along, +Scene, -Pose): Pose0 moved Along metres to its left (a
+%   free floor for the base where it moved at all). With Scene `opened` the container
+%   is closed now and will be opened before the grip: the floor in front of it is not
+%   asked about as it is now (the closed door's handle takes floor that the opened door
+%   leaves free); clear_of_closed_container_door/2 checks the door as it will stand.
+along_face(Pose, 0.0, _, Pose) :- !.
+along_face([X0, Y0, Yaw], Along, Scene, [X, Y, Yaw]) :-
     X is X0 - sin(Yaw)*Along,
     Y is Y0 + cos(Yaw)*Along,
-    geometric_property(base_pose_free(X, Y), Free),
-    Free \== false.
+    (   Scene == opened
+    ->  true
+    ;   geometric_property(base_pose_free(X, Y), Free),
+        Free \== false
+    ).
 
 %   The door of a closed container that holds the entity will be opened before the grip.
 clear_of_closed_container_door(Entity, Pose) :-

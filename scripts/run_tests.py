@@ -29,12 +29,21 @@ def run_plunit(swipl: str) -> tuple[int, int]:
     return int(match.group(1)), int(match.group(2))
 
 
+def workers(extra: list[str]) -> list[str]:
+    """pytest-xdist's worker count: one per core, at most four (each runs its own
+    SWI-Prolog and PyBullet; the activity tests are long and independent), unless the
+    caller chose (-n, -p no:xdist)."""
+    if any(a == "-n" or a.startswith(("-n", "--numprocesses")) or "xdist" in a for a in extra):
+        return []
+    return ["-n", str(max(1, min(4, os.cpu_count() or 1)))]
+
+
 def run_pytest(extra: list[str]) -> tuple[int, int]:
     """Run pytest with a JUnit report and count its outcomes."""
     with tempfile.TemporaryDirectory() as tmp:
         report = Path(tmp) / "pytest.xml"
-        proc = subprocess.run([sys.executable, "-m", "pytest", "-q", f"--junitxml={report}", *extra],
-                              cwd=ROOT)
+        proc = subprocess.run([sys.executable, "-m", "pytest", "-q", *workers(extra), f"--junitxml={report}",
+                               *extra], cwd=ROOT)
         if not report.exists():
             return 0, 1
         suite = ET.parse(report).getroot()

@@ -327,8 +327,21 @@ cost_order(Props, Spots, Ordered) :-
     pairs_values(Sorted, Ordered).
 
 spot_cost(none, spot(_, _, Order), Order-0).
-spot_cost([RX, RY|_], spot([X, Y, _], _, Order), Order-Cost) :-
-    Cost is round(sqrt((X-RX)**2 + (Y-RY)**2) * 1000).
+spot_cost([RX, RY|_], spot([X, Y, _], Place, Order), Order-Cost) :-
+    depth_penalty(Place, X, Y, Penalty),
+    Cost is round((sqrt((X-RX)**2 + (Y-RY)**2) + Penalty) * 1000).
+
+% Furniture worked at from its front only (a worktop, a shelf): a spot off the middle
+% of its depth costs twice its distance from there. The front row is nearest the robot,
+% but a hand (or both, with a pot between them) puts things down there close to the
+% body, at the edge of the arm's reach. A table is worked at from every side.
+depth_penalty(Place, X, Y, Penalty) :-
+    furniture(Place, _),
+    \+ furniture(Place, table),
+    furniture_local(Place, X, Y, U, _),
+    !,
+    Penalty is 2*abs(U).
+depth_penalty(_, _, _, 0.0).
 
 location_holds(Point, on(S)) :-
     !,

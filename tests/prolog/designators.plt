@@ -254,6 +254,13 @@ test(worktop_spot_avoids_sink_and_hot_plate, true(\+ member(P, Bad))) :-
     findall(Q, ( member(Q, Ps), Q = [X, _, _], ( abs(X - 1.4) < 0.25 ; abs(X - 2.7) < 0.15 ) ), Bad),
     !.
 
+% The worktop (0.6 m deep, its front at y 3.38) is worked at from its front: the first
+% spot for a robot standing there is in the middle of its depth, not at the front edge.
+test(worktop_spot_in_the_middle_of_its_depth, true(abs(Y - 3.68) < 0.01)) :-
+    kitchen,
+    robot_state_update(_{time: 1.0, base: [1.7, 3.0, 1.5708]}),
+    designator_solution(some(location, [on(worktop)]), [_, Y, _]), !.
+
 test(worktop_spot_keeps_clear_of_switches, true(Near == [])) :-
     kitchen,
     findall(P, designator_solution(some(location, [on(worktop)]), P), Ps),
