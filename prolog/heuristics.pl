@@ -82,6 +82,7 @@ robot_parameter(carry_speed, 0.5).           % m/s, with one hand or none
 robot_parameter(two_hand_carry_speed, 0.2).
 robot_parameter(approach_height, 0.10).
 robot_parameter(entry_margin, 0.08).           % a reach into furniture ends this far in front of it, m
+robot_parameter(push_reach, 0.70).            % a drawer front is pushed at most this far ahead of the base, m
 robot_parameter(pose_tolerance, 0.05).
 robot_parameter(yaw_tolerance, 0.1).
 

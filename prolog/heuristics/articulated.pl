@@ -18,7 +18,8 @@
                                    articulation_waypoints/3, articulation_working_pose/3,
                                    articulation_target/3, articulation_opening/2]).
 :- use_module('../semantic_map', [furniture/2, furniture_pose/2, furniture_size/2,
-                                  hinge/2, articulation/3, furniture_world/5]).
+                                  hinge/2, articulation/3, furniture_world/5,
+                                  furniture_local/5]).
 :- use_module('../beliefs', [belief_now/1, robot_base_pose/1]).
 
 /** <module> Heuristics of opening and closing doors and drawers
@@ -158,7 +159,9 @@ pulled(Drawer, [X, Y, Z], [PX, PY, Z]) :-
 %!  drawer_push(+Drawer, -Hand, -Pose, -Start, -End, -Grasp) is det.
 %
 %   Push the drawer's front shut with the closed fingers of an empty hand, beside its
-%   handle, standing in front of its middle.
+%   handle, standing in front of its middle, clear of the front as it stands. A drawer
+%   pulled out further than the hand reaches from there is pushed as far as it reaches;
+%   it is seen not closed, and the next stroke starts nearer (entity_closed retries).
 %
 %   @throws plan_failure(hand_unavailable, Context) if neither hand is empty.
 
@@ -174,8 +177,10 @@ drawer_push(Drawer, Hand, [BX, BY, Yaw], [SX, SY, Z], [EX, EY, Z], grasp(side, Y
     drawer_front_height(Drawer, Z),
     Face is D/2 + 0.023,
     articulation_working_pose(Drawer, closed, [BX, BY, _]),
+    furniture_local(Drawer, BX, BY, BU, _),
+    heuristics:robot_parameter(push_reach, Reach),
     SU is Face + Opening + 0.085,
-    EU is Face + 0.02,
+    EU is max(Face + 0.02, BU - Reach),         % a drawer pulled far out: pushed part way
     furniture_world(Drawer, SU, Side, SX, SY),
     furniture_world(Drawer, EU, Side, EX, EY),
     Yaw is FYaw + pi.

@@ -47,12 +47,20 @@ class BoxRecord:
     yaw: float
 
 
+# PyBullet keeps at most this many shapes of a compound collision shape and drops the
+# rest without a word (MAX_COMPOUND_COLLISION_SHAPES of its shared-memory commands).
+MAX_COMPOUND_SHAPES = 16
+
+
 @dataclass
 class BodyBuilder:
     """Creates multibodies in one client and remembers their boxes."""
 
     client: int
     boxes: list[BoxRecord] = field(default_factory=list)
+    # For a fixed body of more shapes than one compound holds: the further bodies that
+    # hold the rest, at the same pose (body id -> their ids).
+    overflow: dict[int, list[int]] = field(default_factory=dict)
 
     def _arrays(self, shapes: list[Shape]) -> tuple[int, int]:
         """Compound collision and visual shapes (colours are set on the body afterwards:
@@ -79,6 +87,15 @@ class BodyBuilder:
               rgba: tuple[float, ...] = (0.8, 0.75, 0.65, 1.0)) -> int:
         """A body at (position, yaw) made of `shapes` (base) and optional jointed links."""
         links = links or []
+        if len(shapes) > MAX_COMPOUND_SHAPES:
+            if mass or links:
+                raise ValueError(f"a moving or jointed body of {len(shapes)} shapes: at most "
+                                 f"{MAX_COMPOUND_SHAPES} fit in one compound")
+            head, rest = shapes[:MAX_COMPOUND_SHAPES], shapes[MAX_COMPOUND_SHAPES:]
+            body = self.build(position, yaw, head, rgba=rgba)
+            self.overflow[body] = [self.build(position, yaw, rest[k:k + MAX_COMPOUND_SHAPES], rgba=rgba)
+                                   for k in range(0, len(rest), MAX_COMPOUND_SHAPES)]
+            return body
         collision, visual = self._arrays(shapes) if shapes else (-1, -1)
         link_shapes = [self._arrays(link.shapes) if link.shapes else (-1, -1) for link in links]
         body = p.createMultiBody(

@@ -57,10 +57,13 @@ class Kitchen:
     parts: dict[str, Articulated] = field(default_factory=dict)
     devices: dict[str, Device] = field(default_factory=dict)
     walls: list[int] = field(default_factory=list)
+    # Bodies holding the shapes of a piece of furniture beyond one compound's (bodies.py).
+    extra: dict[str, list[int]] = field(default_factory=dict)
 
     def static_bodies(self) -> list[int]:
         """Every furniture and wall body (the base planner's and arm checker's obstacles)."""
-        return [*self.bodies.values(), *self.walls, *(d.switch for d in self.devices.values())]
+        return [*self.bodies.values(), *(b for bs in self.extra.values() for b in bs), *self.walls,
+                *(d.switch for d in self.devices.values())]
 
 
 def local_to_world(spec: FurnitureSpec, x: float, y: float) -> tuple[float, float]:
@@ -190,7 +193,9 @@ def _drawer(spec: FurnitureSpec) -> tuple[list[Shape], LinkSpec, tuple[float, fl
     t = 0.02
     shapes = [Shape(s.kind, s.dims, (s.position[0] - (d - t) / 2, s.position[1], s.position[2] - hgt / 2), s.yaw)
               for s in hollow_box((d - t, w, hgt - 0.01), 0.01)]
-    shapes.append(box((t, w + 0.06, hgt + 0.05), (t / 2, 0.0, 0.0)))
+    # The front panel overlaps the worktop face around the cavity by 2.5 cm below and 4.5 cm
+    # above, so that no line of sight slips over its top edge into a closed drawer.
+    shapes.append(box((t, w + 0.06, hgt + 0.07), (t / 2, 0.0, 0.01)))
     handle = (t + HANDLE_STANDOFF, 0.0, 0.0)
     shapes += _handle(t, 0.0, 0.0, 0.09)
     link = LinkSpec(spec.name, shapes, 1.5, p.JOINT_PRISMATIC, (0.0, 0.0, 0.0), (1.0, 0.0, 0.0), WOOD)
@@ -259,4 +264,6 @@ def build_kitchen(world: WorldSpec, builder: BodyBuilder) -> Kitchen:
         p.setJointMotorControl2(part.body, part.joint, p.VELOCITY_CONTROL, targetVelocity=0.0, force=2.0,
                                 physicsClientId=client)
         p.changeDynamics(part.body, part.joint, jointDamping=0.5, physicsClientId=client)
+    kitchen.extra = {name: builder.overflow[body] for name, body in kitchen.bodies.items()
+                     if body in builder.overflow}
     return kitchen

@@ -57,6 +57,7 @@ class Sim:
         self.objects: dict[str, SimObject] = build_objects(self.world, self.kitchen, self.builder)
         self.obstacles: set[int] = set()
         self._names: dict[int, str] = {body: name for name, body in self.kitchen.bodies.items()}
+        self._names.update({b: name for name, bodies in self.kitchen.extra.items() for b in bodies})
         self._names.update({obj.body: obj.name for obj in self.objects.values()})
         self._names.update({d.switch: f"{d.name}_switch" for d in self.kitchen.devices.values()})
         self._names.update({wall: "wall" for wall in self.kitchen.walls})

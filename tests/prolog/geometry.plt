@@ -78,4 +78,22 @@ test(location_rejected_when_unreachable, true(X < 3.0)) :-
                  ),
                  geometry_disconnect).
 
+% A drawer pulled 0.3 m out is pushed shut in one stroke; one pulled 0.44 m out is pushed
+% as far as the hand reaches from a base clear of its front (0.7 m), shut by a second.
+drawer_seen_open(Opening) :-
+    kb_reset,
+    belief_percepts([_{type: drawer, pose: [2.95, 3.0, 0.72], properties: _{opening: Opening},
+                       name: drawer_2}], 1.0, _).
+
+test(drawer_push_in_one_stroke, true(abs(EY - 3.337) < 0.001)) :-
+    drawer_seen_open(0.3),
+    articulated_heuristics:drawer_push(drawer_2, _, _, _, [_, EY, _], _).
+
+test(drawer_push_part_way_when_far_out) :-
+    drawer_seen_open(0.44),
+    articulated_heuristics:drawer_push(drawer_2, _, [_, BY, _], _, [_, EY, _], _),
+    Reach is EY - BY,
+    assertion(abs(Reach - 0.70) < 0.001),
+    assertion(EY < 3.3).
+
 :- end_tests(geometry).

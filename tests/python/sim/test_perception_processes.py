@@ -158,3 +158,25 @@ def _trace(seed: int) -> list:
 def test_same_seed_same_trace_different_seed_differs():
     assert _trace(5) == _trace(5)
     assert _trace(5) != _trace(6)
+
+
+def test_every_shape_of_the_worktop_is_built_and_a_closed_drawer_hides_its_forks():
+    """The worktop has more boxes than one PyBullet compound keeps (16, the rest dropped
+    silently): the builder puts the rest in a second body, so that the carcass above each
+    drawer's cavity exists and no line of sight reaches into a closed drawer."""
+    sim = Sim(seed=0, faults=FaultProfile.none())
+    try:
+        worktop = [sim.kitchen.bodies["worktop"], *sim.kitchen.extra.get("worktop", [])]
+        built = sum(len(p.getCollisionShapeData(b, -1, physicsClientId=sim.client)) for b in worktop)
+        recorded = sum(1 for r in sim.builder.boxes if r.body in worktop)
+        assert built == recorded > 16
+        assert {sim.body_name(b) for b in worktop} == {"worktop"}
+        for x, y in ((1.78, 2.75), (2.3, 2.9)):
+            h = sim.robot.start("base_navigate", {"x": x, "y": y, "yaw": math.pi / 2})
+            sim.run_until_done(h, 30)
+            for tilt in (0.37, 0.55, 0.8):
+                h = sim.robot.start("camera", {"pan": 0.0, "tilt": tilt})
+                sim.run_until_done(h, 10)
+                assert not [x for x in sim.perceive() if x.type in ("fork", "knife")], (x, y, tilt)
+    finally:
+        sim.close()
