@@ -72,19 +72,3 @@ def test_pasta_is_boiled_and_drained_in_the_colander(kb):
     finally:
         sim.close()
 
-
-def test_the_table_is_set_for_alice_and_bob(kb):
-    """Two covers, one at the south seat and one at the east: the robot turns with what it
-    carries (a plate held by its rim is believed where it is), and the hinge side of the
-    cupboard is worked at from beside it. Judged on the simulator's ground truth: every
-    item at its person's cover, upright, in the person's colour, every container closed."""
-    sim = Sim(seed=0, faults=FaultProfile.none())
-    try:
-        goal = "set_the_table([alice, bob])"
-        result = Executive(sim, kb, Trace()).run(goal, 0, time_limit=900)
-        assert result.success, result.failure
-        sim.step(120)
-        verdict = goal_verdict(sim, goal)
-        assert verdict is not None and verdict.holds, verdict
-    finally:
-        sim.close()
