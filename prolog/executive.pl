@@ -212,11 +212,10 @@ tell_fact(closing_deferred(Container)) :-
     ).
 tell_fact(closing_done(Container)) :-
     retractall(heuristics:closing_deferred(Container)).
-tell_fact(entity_released(Entity0)) :-
+tell_fact(entity_released(Entity0)) :-      % every hand that holds it (both for a pot)
     heuristics:designator_id(Entity0, Entity),
-    (   designator_reference(Entity, Object),
-        hand_holding(Hand, Object)
-    ->  belief_released(Hand)
+    (   designator_reference(Entity, Object)
+    ->  forall(hand_holding(Hand, Object), belief_released(Hand))
     ;   true
     ).
 tell_fact(object_moved(Entity0)) :-

@@ -13,6 +13,7 @@
           ]).
 :- use_module(library(apply), [maplist/3]).
 :- use_module('../designators', [designator_solution/2]).
+:- use_module('../geometry', [geometric_property/2]).
 :- use_module('../designators/entities', [entity_radius/2]).
 :- use_module('../beliefs', [object_pose/2, object_location/2, robot_base_pose/1]).
 :- use_module('../ontology', [object_property/3]).
@@ -223,7 +224,8 @@ lift_position(Entity, Hand, [X, Y, Z], Grasp) :-
 %
 %   Both hands straight up by the lift height, and at least so far that the entity's
 %   bottom clears what stands on a worktop (a pot lifted out of the sink), with the
-%   grasps they hold the entity with.
+%   grasps they hold the entity with; up to 10 cm lower (never under that clearance)
+%   where the geometry oracle says an arm does not reach so high from where it stands.
 %
 %   @throws plan_failure(hand_unavailable, Context) if a hand's position is unknown.
 
@@ -236,8 +238,17 @@ two_hand_lift(Entity, [LX, LY, LZ], [RX, RY, RZ], Grasps) :-
     heuristics:robot_parameter(two_hand_carry_bottom, Bottom),
     object_pose(Object, [_, _, OZ|_]),
     object_height(Object, OH),
-    H is max(H0, Bottom - (OZ - OH/2)),
-    LZ is LZ0 + H, RZ is RZ0 + H.
+    Needed is Bottom - (OZ - OH/2),
+    H1 is max(H0, Needed),
+    (   member(H, [H1, H1 - 0.05, H1 - 0.1]),
+        H >= max(0.1, Needed),
+        LZ is LZ0 + H, RZ is RZ0 + H,
+        \+ ( member(Arm-P, [left-[LX, LY, LZ], right-[RX, RY, RZ]]),
+             geometric_property(within_reach(Arm, P, top), Answer),
+             Answer == false )
+    ->  true
+    ;   LZ is LZ0 + H1, RZ is RZ0 + H1
+    ).
 
 %!  retract_points(+Entity, +Hand, -Out, -Carry, -Grasp) is det.
 %
