@@ -14,7 +14,9 @@
             term_text/2,                % +Term, -Text
             plan_dict/2,                % +PlanTerm, -Dict
             executive_goal_known/1,     % +GoalText
-            executive_plan_slots/2      % +GoalText, -Plans
+            executive_plan_slots/2,     % +GoalText, -Plans
+            executive_transformations/2, % +SelectionText, -Names
+            executive_plan_transformed/3 % +GoalText, +SelectionText, -Dict
           ]).
 :- use_module(library(error), [must_be/2, domain_error/2, existence_error/2, type_error/2]).
 :- use_module(library(apply), [maplist/3]).
@@ -25,6 +27,8 @@
 :- use_module(heuristics).
 :- use_module(designators).
 :- use_module(beliefs).
+:- use_module(transformations, [plan_transformed/3, plan_transformed/4, transformation_names/2,
+                                transformations_select/1]).
 
 /** <module> The executive's view of the knowledge base
 
@@ -40,7 +44,9 @@ goal); monitor (condition, failure, body); achieve (goal); perform (goal, params
 perceive (designator); wait_for (condition, timeout, failure); whenever (condition,
 body); loop (body); tell (fact); and, as the whole plan of a goal whose heuristics
 found no way, fail (failure). A condition is a dict _{f: Name, args: Args}
-or an atom, with believed/1 holding its query as text.
+or an atom, with believed/1 holding its query as text.  The plan of a goal that the
+selected transformations rewrote (transformations.pl) has a key transformations: a
+list of _{name: Name, replaced: Text, by: Text}.
 */
 
 goal_term(Text, Goal) :-
@@ -53,8 +59,8 @@ goal_text(Goal, Text) :-
 %!  executive_plan(+GoalText, -Plan:dict) is det.
 %
 %   The plan of the goal as a dict: the first of its plans whose heuristics find
-%   values. When none does, a `fail` node with the kind and context of the first plan
-%   failure a heuristic threw.
+%   values, rewritten by the selected transformations. When none does, a `fail` node
+%   with the kind and context of the first plan failure a heuristic threw.
 %
 %   @error existence_error(plan, Goal) if no plan achieves the goal.
 
@@ -66,13 +72,60 @@ executive_plan(Text, Dict) :-
     ),
     First = first(none),
     (   plans:plan(Goal, Slots),
-        catch(plan_expansion(Goal, Slots, Plan),
+        catch(plan_expansion(Goal, Slots, Plan0),
               plan_failure(Kind, Context),
               ( First = first(none) -> nb_setarg(1, First, Kind-Context), fail ; fail ))
-    ->  plan_dict(Plan, Dict)
+    ->  plan_transformed(Plan0, Plan, Applied),
+        plan_dict(Plan, Dict0),
+        applied_dict(Applied, Dict0, Dict)
     ;   First = first(Kind-Context)
     ->  failure_dict(Kind, Goal, Context, Dict)
     ;   failure_dict(location_unreachable, Goal, _{reason: "no plan applies"}, Dict)
+    ).
+
+%   The record of the transformations that rewrote a plan, for the trace.
+applied_dict([], Dict, Dict) :- !.
+applied_dict(Applied, Dict0, Dict) :-
+    maplist(applied_entry, Applied, Entries),
+    put_dict(transformations, Dict0, Entries, Dict).
+
+applied_entry(applied(Name, Replaced, By), _{name: Name, replaced: R, by: B}) :-
+    goal_text(Replaced, R),
+    goal_text(By, B).
+
+%!  executive_transformations(+SelectionText, -Names) is det.
+%
+%   Selects the transformations the plans of the runs are rewritten by from now on:
+%   SelectionText is `default`, `none` or names separated by commas.
+%
+%   @error existence_error(transformation, Name) for a name no rule has.
+
+executive_transformations(Text, Names) :-
+    transformation_names(Text, Names),
+    transformations_select(Names).
+
+%!  executive_plan_transformed(+GoalText, +SelectionText, -Dict) is det.
+%
+%   The plan of the goal as the executive will run it, with the transformations
+%   SelectionText selects (the selection of runs is left as it was): Dict has the goal,
+%   the plan pretty printed (plan), and the transformations applied (applied, as in
+%   executive_plan/2).  Designators the rules refer to are made now, as in a run.
+%
+%   @error existence_error(plan, Goal) if no plan achieves the goal.
+
+executive_plan_transformed(Text, Selection, _{goal: G, plan: PlanText, applied: Entries}) :-
+    goal_term(Text, Goal),
+    transformation_names(Selection, Names),
+    goal_text(Goal, G),
+    (   goal_plan(Goal, Plan0)
+    ->  plan_transformed(Names, Plan0, Plan, Applied),
+        maplist(applied_entry, Applied, Entries),
+        with_output_to(string(PlanText),
+                       ( current_output(Out),
+                         print_term(Plan, [ output(Out), right_margin(88), tab_width(0),
+                                            write_options([ quoted(true), portray(true),
+                                                            spacing(next_argument) ]) ]) ))
+    ;   existence_error(plan, Goal)
     ).
 
 failure_dict(Kind, Goal, Context, _{op: fail, failure: _{kind: Kind, goal: G, parameters: C}}) :-

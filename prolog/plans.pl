@@ -285,13 +285,19 @@ control_children(try_each(_, B), [B]).
 %!  plan_check is det.
 %
 %   Checks every plan clause: its slots are known, its control structures well formed,
-%   every achieved goal has a plan and every performed goal is a basic goal.
+%   every achieved goal has a plan and every performed goal is a basic goal; and,
+%   where the transformation rules are loaded, that each rewrites its examples to a
+%   well-formed plan (transformations:transformation_check/0).
 %
 %   @error plan_error(Clause, File:Line, Problem) for the first bad clause.
 
 plan_check :-
     forall(clause(plan(Goal, Slots), true, Ref),
-           check_plan_clause(Goal, Slots, Ref)).
+           check_plan_clause(Goal, Slots, Ref)),
+    (   current_predicate(transformations:transformation_check/0)
+    ->  transformations:transformation_check
+    ;   true
+    ).
 
 check_plan_clause(Goal, Slots, Ref) :-
     (   nonvar(Ref), clause_property(Ref, file(File)) -> true ; File = unknown ),

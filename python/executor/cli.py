@@ -74,6 +74,10 @@ def build_parser() -> argparse.ArgumentParser:
     plan.add_argument("--format", choices=("text", "dot", "svg"), default="text",
                       help="the hierarchy as indented text, Graphviz DOT or SVG (drawn by Graphviz)")
     plan.add_argument("--depth", type=positive_int, default=12)
+    plan.add_argument("--transformed", action="store_true",
+                      help="the plan of a goal term as it will run, after the transformations")
+    plan.add_argument("--transform", default="default", metavar="NAME,...|default|none",
+                      help="with --transformed: the transformation rules (default: the default set)")
     plan.add_argument("--out", type=Path, help="write to this file instead of standard output")
     return parser
 
@@ -87,6 +91,9 @@ def _run_options(parser: argparse.ArgumentParser, seed: bool = True) -> None:
     parser.add_argument("--json", action="store_true", help="print one JSON object")
     parser.add_argument("--world", type=Path, default=DEFAULT_WORLD)
     parser.add_argument("--time-limit", type=float, default=1800.0, help="simulated seconds")
+    parser.add_argument("--transform", default="default", metavar="NAME,...|default|none",
+                        help="plan transformation rules to apply: names separated by commas, "
+                             "'default' (the default set, the default) or 'none'")
 
 
 def goal_inputs(extra: list[str]) -> dict[str, str]:

@@ -22,16 +22,18 @@ def run_settings(args: argparse.Namespace) -> Any:
         raise UsageError(f"--world {args.world}: no such file")
     if args.faults not in ("default", "none") and not Path(args.faults).is_file():
         raise UsageError(f"--faults {args.faults}: neither 'default', 'none' nor a JSON file")
-    return RunSettings(world=args.world, faults=args.faults, time_limit=args.time_limit, gui=args.gui)
+    return RunSettings(world=args.world, faults=args.faults, time_limit=args.time_limit, gui=args.gui,
+                       transform=args.transform)
 
 
 def run_command(args: argparse.Namespace, inputs: dict[str, str]) -> int:
     from .bridge import KnowledgeBase
     from .report import format_summary
-    from .runs import goal_text, run_once
+    from .runs import goal_text, run_once, transformation_names
     settings = run_settings(args)
     kb = KnowledgeBase()
     goal = goal_text(kb, args.goal, inputs)
+    transformation_names(kb, settings.transform)
     result = run_once(kb, settings, goal, args.seed, args.trace)
     if args.json:
         print(json.dumps(result.summary(), sort_keys=True))
@@ -86,13 +88,15 @@ def trials_command(args: argparse.Namespace, inputs: dict[str, str]) -> int:
     from .bridge import KnowledgeBase
     from .records import TrialsFile
     from .report import format_batch
-    from .runs import goal_text
+    from .runs import goal_text, transformation_names
     from .trials import TrialConfig
     if args.resume and args.out is None:
         raise UsageError("--resume reads the trials done from --out FILE: give --out")
     seeds = parse_seeds(args.seeds)
     settings = run_settings(args)
-    goal = goal_text(KnowledgeBase(), args.goal, inputs)
+    kb = KnowledgeBase()
+    goal = goal_text(kb, args.goal, inputs)
+    transformation_names(kb, settings.transform)
     results = TrialsFile(args.out, goal) if args.out is not None else None
     done = results.seeds() if results is not None and args.resume else set()
     todo = [s for s in seeds if s not in done]
@@ -167,7 +171,11 @@ def plan_command(args: argparse.Namespace) -> int:
     from .bridge import KnowledgeBase
     from .report import format_plans
     kb = KnowledgeBase()
-    if args.tree:
+    if args.transformed:
+        if args.tree or args.format != "text":
+            raise UsageError("--transformed prints the plan as it will run: leave out --tree and --format")
+        text = _transformed_plan(kb, args.goal, args.transform)
+    elif args.tree:
         from .hierarchy import build_hierarchy, indented, to_dot, to_svg
         hierarchy = build_hierarchy(kb, args.goal, args.depth)
         if args.format == "dot":
@@ -188,3 +196,19 @@ def plan_command(args: argparse.Namespace) -> int:
     else:
         sys.stdout.write(text)
     return 0
+
+
+def _transformed_plan(kb: Any, goal: str, selection: str) -> str:
+    """The plan of a goal term as the executive will run it, after the transformations
+    that ``selection`` selects, and what each of them replaced."""
+    from .runs import Q_GOAL_KNOWN
+    if not kb.holds(Q_GOAL_KNOWN, {"G": goal}):
+        raise UsageError(f"--transformed needs a goal term that a plan achieves, got {goal!r}")
+    answer = kb.once("executive:executive_plan_transformed(G, T, D)", {"G": goal, "T": selection})
+    plan = answer["D"]
+    lines = [f"plan of {plan['goal']}, as it will run:", str(plan["plan"]).rstrip(), ""]
+    applied = plan["applied"]
+    lines.append(f"transformations applied: {len(applied)}" + (":" if applied else ""))
+    for entry in applied:
+        lines += [f"- {entry['name']}", f"  replaced: {entry['replaced']}", f"  by: {entry['by']}"]
+    return "\n".join(lines) + "\n"

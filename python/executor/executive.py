@@ -25,6 +25,7 @@ from .trace import Trace
 
 Q_RESET = "executive:executive_reset"
 Q_CHECK = "plans:plan_check"
+Q_TRANSFORM = "executive:executive_transformations(T, N)"
 Q_ROBOT_STATE = "beliefs:robot_state_update(S)"
 Q_PERCEPTS = "beliefs:belief_frame(P, T, E)"
 Q_UNSEEN = "beliefs:objects_unseen(O)"
@@ -60,6 +61,7 @@ class RunResult:
     statistics: dict[str, dict[str, Any]] = field(default_factory=dict)
     odometry: dict[str, float] = field(default_factory=dict)
     verified: bool | None = None
+    transformations: list[str] = field(default_factory=list)
 
     def summary(self) -> dict[str, Any]:
         return {"goal": self.goal, "seed": self.seed, "success": self.success,
@@ -68,7 +70,8 @@ class RunResult:
                 "failures": self.failures, "injected_faults": self.injected_faults,
                 "final_failure": self.failure, "failure_kinds": failure_kinds(self.failures),
                 "ended_by": ended_by(self.success, self.failure),
-                "statistics": self.statistics, "odometry": self.odometry}
+                "statistics": self.statistics, "odometry": self.odometry,
+                "transformations": self.transformations}
 
 
 class Executive:
@@ -168,11 +171,15 @@ class Executive:
             self._turn = None
             self.trace.emit("turn", 0, time, since=round(start, 6), angle=round(angle, 6))
 
-    def run(self, goal: str, seed: int, time_limit: float = 1800.0, measure_ticks: bool = False) -> RunResult:
+    def run(self, goal: str, seed: int, time_limit: float = 1800.0, measure_ticks: bool = False,
+            transform: str = "none") -> RunResult:
         """Achieve ``goal`` (a goal term as text); returns when it ended or the simulated
-        clock reached ``time_limit`` (absolute, in the simulator's seconds). The result
+        clock reached ``time_limit`` (absolute, in the simulator's seconds). ``transform``
+        selects the transformation rules the plans are rewritten by: ``none`` (the plans
+        as the library states them), ``default`` or names separated by commas. The result
         speaks of this run only, even when the simulator or the trace served others."""
         self.kb.once(Q_RESET)
+        transformations = [str(n) for n in self.kb.once(Q_TRANSFORM, {"T": transform})["N"]]
         self._last_state = {}
         self._untold = {}
         self.odometer.update({k: 0.0 for k in self.odometer})
@@ -222,6 +229,7 @@ class Executive:
         return RunResult(goal=goal, seed=seed, success=success, sim_time_s=self.sim.time,
                          wall_time_s=wall, step_time_s=self.sim.step_seconds - step0, ticks=ticks,
                          failure=root.failure.to_dict() if root.failure else None,
+                         transformations=transformations,
                          failures=failure_summary(events),
                          injected_faults=[{"kind": f.kind, "time": round(f.time, 3), "detail": f.detail}
                                           for f in self.sim.injected_faults() if f.time >= started],

@@ -3,7 +3,8 @@
 Control structures come from ``tasks``; the leaves are here: ``achieve`` (expanded
 through the knowledge base when it starts, skipped when the goal holds, checked again
 after), ``perform`` (a basic goal of the robot interface), ``perceive`` (bind a
-designator to what the camera sees now) and ``tell`` (a belief update).
+designator to what the camera sees now) and ``tell`` (a belief update). A plan that
+transformation rules rewrote is traced with one ``transform`` event per rewrite.
 """
 from __future__ import annotations
 
@@ -123,6 +124,9 @@ class Achieve(Task):
             self.succeed(ctx)
             return
         plan = kb.once(Q_PLAN, {"G": self.goal})["P"]
+        for applied in plan.get("transformations", ()):
+            ctx.trace.emit("transform", self.id, ctx.time, name=str(applied["name"]),
+                           replaced=str(applied["replaced"]), by=str(applied["by"]))
         if plan.get("op") == "fail":
             self._report(ctx, "failed")
             raise PlanFailure(failure_from_dict(plan["failure"], ctx.time))

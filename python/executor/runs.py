@@ -16,6 +16,7 @@ Q_GOAL = "executive:executive_goal(N, I, G)"
 Q_GOAL_KNOWN = "executive:executive_goal_known(G)"
 Q_GOAL_CHECK = "executive:executive_goal_check(G)"
 Q_HAS_INPUTS = "plans:plan_slot(N, inputs, [_|_])"
+Q_TRANSFORMATION_NAMES = "transformations:transformation_names(T, N)"
 
 
 @dataclass(frozen=True)
@@ -26,6 +27,14 @@ class RunSettings:
     faults: str = "default"       # a fault profile: a JSON file, 'default' or 'none'
     time_limit: float = 1800.0    # simulated seconds
     gui: bool = False
+    transform: str = "default"    # transformation rules: 'default', 'none' or NAME,NAME...
+
+
+def transformation_names(kb: KnowledgeBase, selection: str) -> list[str]:
+    """The transformation rules ``selection`` names, in the order they apply.
+
+    Raises KBError naming an unknown rule and listing the known ones."""
+    return [str(n) for n in kb.once(Q_TRANSFORMATION_NAMES, {"T": selection})["N"]]
 
 
 def goal_text(kb: KnowledgeBase, goal: str, inputs: dict[str, str]) -> str:
@@ -71,7 +80,8 @@ def run_once(kb: KnowledgeBase, settings: RunSettings, goal: str, seed: int,
     sim = make_sim(settings, seed)
     trace = Trace(trace_path)
     try:
-        result = Executive(sim, kb, trace).run(goal, seed, time_limit=settings.time_limit)
+        result = Executive(sim, kb, trace).run(goal, seed, time_limit=settings.time_limit,
+                                               transform=settings.transform)
         return dataclasses.replace(result, verified=ground_truth(sim, goal))
     finally:
         trace.close()
