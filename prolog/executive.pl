@@ -113,13 +113,15 @@ executive_transformations(Text, Names) :-
 %
 %   @error existence_error(plan, Goal) if no plan achieves the goal.
 
-executive_plan_transformed(Text, Selection, _{goal: G, plan: PlanText, applied: Entries}) :-
+executive_plan_transformed(Text, Selection,
+                           _{goal: G, plan: PlanText, applied: Entries, designators: Designators}) :-
     goal_term(Text, Goal),
     transformation_names(Selection, Names),
-    goal_text(Goal, G),
+    goal_text_readable(Goal, G),
     (   goal_plan(Goal, Plan0)
     ->  plan_transformed(Names, Plan0, Plan, Applied),
-        maplist(applied_entry, Applied, Entries),
+        maplist(applied_entry_readable, Applied, Entries),
+        plan_designators(Plan, Designators),
         with_output_to(string(PlanText),
                        ( current_output(Out),
                          print_term(Plan, [ output(Out), right_margin(88), tab_width(0),
@@ -127,6 +129,18 @@ executive_plan_transformed(Text, Selection, _{goal: G, plan: PlanText, applied: 
                                                             spacing(next_argument) ]) ]) ))
     ;   existence_error(plan, Goal)
     ).
+
+applied_entry_readable(applied(Name, Replaced, By), _{name: Name, replaced: R, by: B}) :-
+    goal_text_readable(Replaced, R),
+    goal_text_readable(By, B).
+
+%   The designators a plan refers to by id, each with its description as text.
+plan_designators(Plan, Designators) :-
+    findall(Id, ( sub_term(Id, Plan), atom(Id), designator_description(Id, _) ), Ids0),
+    sort(Ids0, Ids),
+    findall(_{id: Id, description: D},
+            ( member(Id, Ids), designator_description(Id, Desc), goal_text_readable(Desc, D) ),
+            Designators).
 
 failure_dict(Kind, Goal, Context, _{op: fail, failure: _{kind: Kind, goal: G, parameters: C}}) :-
     goal_text(Goal, G),

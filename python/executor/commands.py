@@ -211,4 +211,7 @@ def _transformed_plan(kb: Any, goal: str, selection: str) -> str:
     lines.append(f"transformations applied: {len(applied)}" + (":" if applied else ""))
     for entry in applied:
         lines += [f"- {entry['name']}", f"  replaced: {entry['replaced']}", f"  by: {entry['by']}"]
+    if plan["designators"]:
+        lines += ["", "designators the rewritten plan refers to:"]
+        lines += [f"  {d['id']} = {d['description']}" for d in plan["designators"]]
     return "\n".join(lines) + "\n"

@@ -1,0 +1,105 @@
+"""Plan transformations: selected on the command line, printed as they will run, and a
+transformed table setting for two in the real simulator (a few minutes)."""
+from __future__ import annotations
+
+import pytest
+
+from executor.bridge import KBError, KnowledgeBase
+from executor.cli import main
+from executor.executive import Executive
+from executor.runs import transformation_names
+from executor.trace import Trace
+from sim import FaultProfile, Sim
+from sim.verification import goal_verdict, held_things, open_containers
+
+RULES = ["reordered_items", "both_hands", "container_left_open"]
+TWO = "set_the_table([alice, bob])"
+# A seed with no faults where the untransformed plan sets the table for two as well.
+SEED = 1
+
+
+@pytest.fixture(scope="module")
+def kb() -> KnowledgeBase:
+    return KnowledgeBase()
+
+
+def test_the_names_come_from_the_rules(kb):
+    declared = [str(s["N"]) for s in kb.solutions("transformations:transformation(N, _)")]
+    assert declared == RULES
+    assert transformation_names(kb, "default") == RULES
+    assert transformation_names(kb, "none") == []
+    assert transformation_names(kb, "container_left_open,both_hands") == ["both_hands", "container_left_open"]
+
+
+@pytest.mark.parametrize("command", [
+    ["run", "set_the_table([alice])"],
+    ["trials", "set_the_table([alice])", "--seeds", "0-1", "--jobs", "1"],
+])
+def test_an_unknown_transformation_exits_2_naming_it_and_the_known(capsys, command):
+    assert main([*command, "--transform", "both_hands,two_arms"]) == 2
+    err = capsys.readouterr().err
+    assert "Unknown transformation two_arms" in err
+    assert "reordered_items, both_hands, container_left_open" in err
+
+
+def test_plan_transformed_prints_the_trips(capsys):
+    assert main(["plan", TWO, "--transformed"]) == 0
+    out = capsys.readouterr().out
+    assert out.startswith(f"plan of {TWO}, as it will run:")
+    plan = out.split("transformations applied:")[0]
+    assert plan.count("try_in_order(") == 4                # four trips of two things each
+    assert plan.count("achieve(entity_picked_up(") == 8
+    assert "transformations applied: 3:" in out
+    assert [line[2:] for line in out.splitlines() if line.startswith("- ")] == RULES
+
+
+def test_plan_transformed_none_is_the_plan_as_written(capsys):
+    assert main(["plan", TWO, "--transformed", "--transform", "none"]) == 0
+    out = capsys.readouterr().out
+    assert "try_in_order(" not in out and out.count("achieve(cover_placed(") == 8
+    assert "transformations applied: 0" in out
+
+
+def test_plan_transformed_wants_a_goal_term(capsys):
+    assert main(["plan", "no_such_goal(x)", "--transformed"]) == 2
+    assert "--transformed needs a goal term" in capsys.readouterr().err
+
+
+def test_an_unknown_name_reaches_python_as_an_error(kb):
+    with pytest.raises(KBError, match="Unknown transformation two_arms"):
+        transformation_names(kb, "two_arms")
+
+
+def succeeded_achievements(trace: Trace) -> list[str]:
+    """The goals of the achieve tasks that succeeded, in the order they ended."""
+    labels = {e.task: str(e.data.get("label")) for e in trace.of_kind("start") if e.data.get("kind") == "achieve"}
+    return [labels[e.task] for e in trace.of_kind("end")
+            if e.task in labels and e.data.get("status") == "succeeded"]
+
+
+def test_the_table_for_two_set_by_the_transformed_plan(kb):
+    """Every cover complete, every door and drawer closed, the hands empty: in the
+    simulator's ground truth, after the plan the default rules rewrote."""
+    sim = Sim(seed=SEED, faults=FaultProfile.none())
+    trace = Trace()
+    try:
+        result = Executive(sim, kb, trace).run(TWO, SEED, time_limit=900, transform="default")
+        assert result.transformations == RULES
+        applied = [e.data["name"] for e in trace.of_kind("transform")]
+        assert applied == RULES, applied
+        assert result.success, result.failure
+        sim.step(120)
+        verdict = goal_verdict(sim, TWO)
+        assert verdict is not None and verdict.holds, verdict
+        assert open_containers(sim) == [] and held_things(sim) == []
+        # both hands carried at once: the left picked up, then the right, then the left
+        # put down, as the trips of the both-hands rule say
+        done = [label for label in succeeded_achievements(trace)
+                if label.startswith(("entity_picked_up(", "entity_put_down("))]
+        hands = [("pick" if d.startswith("entity_picked_up(") else "put") + "-" + d.rsplit(",", 1)[1].strip(" )")
+                 for d in done]
+        trips = sum(hands[i:i + 4] == ["pick-left", "pick-right", "put-left", "put-right"]
+                    for i in range(len(hands)))
+        assert trips >= 3, hands
+    finally:
+        sim.close()
