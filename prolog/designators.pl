@@ -420,10 +420,11 @@ extended(Id, Kind, Props, More, NewId) :-
 %
 %   Object is what entity designator Id (or a designator it was extended from) was
 %   bound to, if the reference is still valid: the object was not said to have moved
-%   (object_moved/1) since the binding, and either a hand holds it, or the binding is
-%   younger than the validity window, or, checked again, the object was perceived
-%   within the window and still satisfies the description (then the binding is
-%   renewed).  An invalid reference is dropped.
+%   (object_moved/1) since the binding, and either a hand holds it (then the binding
+%   is renewed: a thing carried for longer than the window is still known where the
+%   hand lets go of it), or the binding is younger than the validity window, or,
+%   checked again, the object was perceived within the window and still satisfies the
+%   description (then the binding is renewed).  An invalid reference is dropped.
 %
 %   @error existence_error(designator, Id).
 
@@ -449,7 +450,14 @@ valid_reference(Id, Object, Bound) :-
     belief_now(Now),
     designator_validity(Window),
     desig_(Id, some(entity, Props)),
-    (   ( Now - Bound =< Window ; hand_holding(_, Object) )   % the robot knows where
+    (   hand_holding(_, Object)      % the robot knows where, now: renewed, so that it
+    ->  entity_satisfies(Object, Props),  % holds for a while after the hand lets go
+        (   Now > Bound
+        ->  retractall(ref_(_, Object, Bound)),
+            assertz(ref_(Id, Object, Now))
+        ;   true
+        )
+    ;   Now - Bound =< Window
     ->  entity_satisfies(Object, Props)
     ;   object_seen_at(Object, Seen),
         Now - Seen =< Window,

@@ -1,13 +1,23 @@
 :- module(transformation_container_left_open, []).
 :- use_module(library(lists), [append/3, member/2]).
+:- use_module(library(apply), [maplist/3]).
 :- use_module(transport, [step_places/2, closing_step/1]).
 
 /** <module> Container left open: one opening serves every item taken from it in a row
 
-A part of a sequence that ends by closing the containers left open (a trip of the
-both-hands rule), followed by a step that takes things from the same places, leaves
-them open: the step after it finds the cupboard or drawer open, and the last part of
-the row closes it, so that the stable end state of the paper still holds at the end.
+Two ways, both over the parts of a sequence that take several things from where they
+are kept and end by closing the containers left open (the trips of the both-hands
+rule):
+
+    * within such a part, the closing of the cupboards and drawers the things come
+      from is left to its end from the start (`tell(closing_deferred(C))`), so that
+      taking the first thing does not close what the second is taken from, even with
+      a hand free to close it;
+    * such a part followed by a step that takes things from the same places leaves
+      them open: the step after it finds the cupboard or drawer open, and the last
+      part of the row closes it.
+
+So the stable end state of the paper still holds at the end.
 
     ?- plan_transformation(container_left_open,
            seq([ try_in_order([seq([S1, S2, achieve(deferred_containers_closed)]), seq([S1, S2])]),
@@ -27,7 +37,8 @@ transformations:transformation(container_left_open,
 transformations:default_transformation(container_left_open).
 
 transformations:plan_transformation(container_left_open, seq(Steps0), seq(Steps)) :-
-    left_open(Steps0, Steps),
+    maplist(opened_once, Steps0, Steps1),
+    left_open(Steps1, Steps),
     Steps \== Steps0.
 
 transformations:transformation_example(container_left_open,
@@ -47,6 +58,22 @@ left_open([Part0, Next|Rest], [Part|Steps]) :-
 left_open([S|Rest], [S|Steps]) :- !,
     left_open(Rest, Steps).
 left_open([], []).
+
+%   opened_once(+Part0, -Part): a part that takes things from containers and closes
+%   them at its end defers their closing from its start.
+opened_once(Part0, Part) :-
+    Part0 = try_in_order([seq(Steps0)|Alternatives]),
+    closing_at_end(Part0, _),
+    step_places(Part0, Places),
+    findall(tell(closing_deferred(C)),
+            ( member(C, Places), heuristics:container_part(C, _),
+              \+ memberchk(tell(closing_deferred(C)), Steps0) ),
+            Tells),
+    Tells \== [],
+    !,
+    append(Tells, Steps0, Steps),
+    Part = try_in_order([seq(Steps)|Alternatives]).
+opened_once(Part, Part).
 
 %   closing_at_end(+Part0, -Part): Part0 is a try_in_order/1 whose first alternative
 %   closes the containers last; Part the same without that closing.

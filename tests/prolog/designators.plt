@@ -111,6 +111,18 @@ test(reference_expires_unless_seen, fail) :-
     robot_state_update(_{time: 100.0}),
     designator_reference(D, _).
 
+test(reference_of_a_held_thing_renewed, R == cup_2) :-
+    kitchen,
+    designator_create(some(entity, [type(cup)]), D),
+    designator_bind(D, cup_2),
+    robot_state_update(_{time: 50.0, hand_positions: _{left: [4.3, 3.9, 0.95], right: [4.3, 3.6, 0.95]}}),
+    belief_holding(left, cup_2),
+    robot_state_update(_{time: 100.0}),
+    designator_reference(D, cup_2),          % carried for 50 s: still known, and renewed
+    belief_released(left),
+    robot_state_update(_{time: 110.0}),
+    designator_reference(D, R).
+
 test(old_reference_renewed_when_seen, R == cup_2) :-
     kitchen,
     designator_create(some(entity, [type(cup)]), D),

@@ -124,8 +124,11 @@ test(both_hands_not_for_steps_that_hold, fail) :-
 
 trips(Persons, Trips) :-
     covers(Persons, Seq0),
-    plan_transformation(reordered_items, Seq0, Seq1),
+    (   plan_transformation(reordered_items, Seq0, Seq1) -> true ; Seq1 = Seq0 ),
     plan_transformation(both_hands, Seq1, seq(Trips)).
+
+deferred(try_in_order([seq(Steps)|_]), Cs) :-
+    findall(C, member(tell(closing_deferred(C)), Steps), Cs).
 
 closes(try_in_order([seq(Steps)|_])) :-
     last(Steps, achieve(deferred_containers_closed)).
@@ -143,10 +146,27 @@ test(left_open_keeps_the_fallback, Fallbacks0 == Fallbacks) :-
     findall(F, member(try_in_order([_, F]), Trips), Fallbacks0),
     findall(F, member(try_in_order([_, F]), Steps), Fallbacks).
 
-test(left_open_not_matched_across_places, fail) :-
+test(left_open_within_a_trip, Deferred == [[cupboard], [cupboard], [drawer], [drawer_2]]) :-
+    fresh,
+    trips([alice, bob], Trips),
+    plan_transformation(container_left_open, seq(Trips), seq(Steps)),
+    maplist(deferred, Steps, Deferred).
+
+test(left_open_not_across_places, Closing-Deferred == [true, true]-[[cupboard], [drawer, drawer_2]]) :-
     fresh,
     trips([alice], Trips),           % plate and cup, then fork and knife
-    plan_transformation(container_left_open, seq(Trips), _).
+    plan_transformation(container_left_open, seq(Trips), seq(Steps)),
+    findall(C, ( member(T, Steps), ( closes(T) -> C = true ; C = false ) ), Closing),
+    maplist(deferred, Steps, Deferred).
+
+test(left_open_not_matched_where_nothing_opens, fail) :-
+    fresh,
+    Spoon = achieve(entity_placed_at_location(some(entity, [type(wooden_spoon)]),
+                                              some(location, [on(table)]))),
+    Colander = achieve(entity_placed_at_location(some(entity, [type(colander)]),
+                                                 some(location, [on(table)]))),
+    plan_transformation(both_hands, seq([Spoon, Colander]), Trips),
+    plan_transformation(container_left_open, Trips, _).
 
 test(left_open_not_matched_without_a_trip, fail) :-
     fresh,
@@ -195,7 +215,7 @@ test(executive_plan_untransformed_by_default, Keys == none) :-
 
 test(a_users_plan_is_transformed, [setup(load_fixture(transformation_user_plan)),
                                    cleanup(unload_fixture(transformation_user_plan)),
-                                   Names == [both_hands]]) :-
+                                   Names == [both_hands, container_left_open]]) :-
     fresh,
     goal_plan(breakfast_laid, Plan0),
     plan_transformed([reordered_items, both_hands, container_left_open], Plan0, _, Applied),
