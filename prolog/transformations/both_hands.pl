@@ -8,7 +8,10 @@
 
 Two transport steps next to each other in a sequence, each of a thing that one hand
 can grip, while both hands are free, become one trip: find and pick up the first with
-the left hand, the second with the right, put down the first and then the second.  The
+the left hand, the second with the right, put down the first and then the second.
+A thing the trip found at its start may have been seen only before its drawer was
+pulled out: where picking it up finds it gone (object_not_found), the trip looks again,
+once.  The
 goals of the two steps follow, so that what the trip left undone (a thing not where it
 should be) is done their own way; the closing of the containers left open ends the
 trip (the paper's stable end state).  Where the trip fails after the recovery of its
@@ -18,9 +21,11 @@ left: what they find in a hand already they carry on with.
     ?- plan_transformation(both_hands,
            seq([achieve(cover_placed(alice, plate)), achieve(cover_placed(alice, cup))]), P).
     P = seq([ try_in_order([ seq([ achieve(entity_perceived(D1)),
-                                   achieve(entity_picked_up(D1, left)),
+                                   with_failure_handling(achieve(entity_picked_up(D1, left)),
+                                                         recovering(...)),
                                    achieve(entity_perceived(D2)),
-                                   achieve(entity_picked_up(D2, right)),
+                                   with_failure_handling(achieve(entity_picked_up(D2, right)),
+                                                         recovering(...)),
                                    achieve(entity_put_down(D1, L1, left)),
                                    achieve(entity_put_down(D2, L2, right)),
                                    achieve(cover_placed(alice, plate)),
@@ -68,15 +73,27 @@ one_hand_transport(Step, T) :-
 
 trip(A-transport(_, EA0, LA0, _), B-transport(_, EB0, LB0, _), Trip) :-
     maplist_ids([EA0, LA0, EB0, LB0], [EA, LA, EB, LB]),
+    picked(EA, left, PickA),
+    picked(EB, right, PickB),
     append([ achieve(entity_perceived(EA)),
-             achieve(entity_picked_up(EA, left)),
+             PickA,
              achieve(entity_perceived(EB)),
-             achieve(entity_picked_up(EB, right)),
+             PickB,
              achieve(entity_put_down(EA, LA, left)),
              achieve(entity_put_down(EB, LB, right)) ],
            [A, B, achieve(deferred_containers_closed)],
            OneTrip),
     Trip = try_in_order([seq(OneTrip), seq([A, B])]).
+
+%   picked(+Entity, +Hand, -Step): pick up the entity with the hand; where the entity
+%   the trip found at its start (perhaps only in the beliefs, before its drawer was
+%   pulled out) is no longer where it was believed, look again, once.
+picked(Entity, Hand,
+       with_failure_handling(achieve(entity_picked_up(Entity, Hand)),
+                             recovering(entity_picked_up(Entity, Hand),
+                                        [ recovery(object_not_found, 1,
+                                                   retry(seq([ tell(object_moved(Entity)),
+                                                               achieve(entity_perceived(Entity)) ]))) ]))).
 
 maplist_ids([], []).
 maplist_ids([D|Ds], [I|Is]) :-
