@@ -5,7 +5,7 @@
             step_places/2,              % +Step, -Places
             closing_step/1              % ?Step
           ]).
-:- use_module(library(lists), [member/2]).
+:- use_module(library(lists), [member/2, last/2]).
 :- use_module('../plans', [plan_expansion/3, goal_holds/1]).
 :- use_module('../semantic_map', [storage_place/2]).
 :- use_module('../beliefs', [object_location/2, object_type/2]).
@@ -115,9 +115,6 @@ step_places(try_in_order(Alternatives), Places) :-
             Places0),
     Places0 \== [],
     sort(Places0, Places).
-
-last([X], X) :- !.
-last([_|Xs], X) :- last(Xs, X).
 
 %!  closing_step(?Step) is semidet.
 %

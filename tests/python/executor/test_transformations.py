@@ -2,6 +2,8 @@
 transformed table setting for two in the real simulator (a few minutes)."""
 from __future__ import annotations
 
+import json
+
 import pytest
 
 from executor.bridge import KBError, KnowledgeBase
@@ -63,6 +65,15 @@ def test_plan_transformed_none_is_the_plan_as_written(capsys):
 def test_plan_transformed_wants_a_goal_term(capsys):
     assert main(["plan", "no_such_goal(x)", "--transformed"]) == 2
     assert "--transformed needs a goal term" in capsys.readouterr().err
+
+
+def test_a_run_records_the_rules_and_a_plan_they_do_not_match_runs_as_written(tmp_path, capsys):
+    trace = tmp_path / "trace.jsonl"
+    assert main(["run", "robot_at_pose", "--pose", "[2.8, 2.4, 0.0]", "--faults", "none", "--json",
+                 "--trace", str(trace)]) == 0
+    summary = json.loads(capsys.readouterr().out)
+    assert summary["transformations"] == RULES and summary["success"] is True
+    assert not [line for line in trace.read_text().splitlines() if '"event": "transform"' in line]
 
 
 def test_an_unknown_name_reaches_python_as_an_error(kb):
