@@ -185,6 +185,14 @@ test(set_the_table_for_two_rewritten, Names == [reordered_items, both_hands, con
     findall(N, member(applied(N, _, _), Applied), Names),
     plans:check_node(Plan).
 
+test(set_the_table_for_four_in_eight_trips,
+     Closing == [false, false, false, true, false, true, false, true]) :-
+    fresh,
+    goal_plan(set_the_table([alice, bob, carol, dave]), Plan0),
+    plan_transformed([reordered_items, both_hands, container_left_open], Plan0, Plan, _),
+    Plan = with_failure_handling(seq([seq(Trips)|_]), _),
+    findall(C, ( member(T, Trips), ( closes(T) -> C = true ; C = false ) ), Closing).
+
 test(no_rule_no_change, Plan == Plan0) :-
     fresh,
     goal_plan(set_the_table([alice, bob]), Plan0),
