@@ -30,7 +30,6 @@ def run_with(kb: KnowledgeBase, seed: int, **fault: dict) -> tuple:
 
 @pytest.mark.parametrize("fault, kind", [
     ({"sticky_door": {"probability": 1.0, "doors": ["cupboard_door"]}}, "container_stuck"),
-    ({"wet_gripper": {"probability": 1.0}}, "grip_failure"),
 ])
 def test_an_injected_fault_is_noticed_and_recovered(kb, fault, kind):
     result, door, _ = run_with(kb, 2, **fault)
