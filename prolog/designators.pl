@@ -452,19 +452,22 @@ valid_reference(Id, Object, Bound) :-
     desig_(Id, some(entity, Props)),
     (   hand_holding(_, Object)      % the robot knows where, now: renewed, so that it
     ->  entity_satisfies(Object, Props),  % holds for a while after the hand lets go
-        (   Now > Bound
-        ->  retractall(ref_(_, Object, Bound)),
-            assertz(ref_(Id, Object, Now))
-        ;   true
-        )
+        renewed(Id, Object, Bound, Now)
     ;   Now - Bound =< Window
     ->  entity_satisfies(Object, Props)
     ;   object_seen_at(Object, Seen),
         Now - Seen =< Window,
         entity_satisfies(Object, Props),
-        retractall(ref_(_, Object, Bound)),
-        assertz(ref_(Id, Object, Now))
+        renewed(Id, Object, Bound, Now)
     ).
+
+% The binding of Id to Object, made at Bound, is made again Now.
+renewed(_, _, Bound, Now) :-
+    Now =< Bound,
+    !.
+renewed(Id, Object, Bound, Now) :-
+    retractall(ref_(_, Object, Bound)),
+    assertz(ref_(Id, Object, Now)).
 
 %!  designator_invalidate(+Id) is det.
 %
