@@ -31,7 +31,8 @@
 :- use_module(library(lists), [member/2]).
 :- use_module(library(apply), [maplist/2]).
 :- use_module('../ontology', [subclass_of/2]).
-:- use_module('../semantic_map', [furniture/2, part_of_star/2, place_at/2]).
+:- use_module('../semantic_map', [furniture/2, part_of_star/2, place_at/2,
+                                   articulation/3]).
 :- use_module(robot, [robot_base_pose/1, hand_position/2, hand/1]).
 :- use_module(clock, [belief_now/1]).
 
@@ -198,7 +199,10 @@ unseen_frames(3).
 %   Expected holds `[Object, X, Y, Z]` for each believed object that no hand holds,
 %   that is not in Seen (the objects associated with this frame's percepts) and was
 %   last seen more than two seconds ago: where the camera should see it if it is there.
-%   The objects in Seen are seen where believed.
+%   The objects in Seen are seen where believed.  A thing in a drawer is expected only
+%   in a frame that also sees the drawer (Seen holds the names of the parts seen): a
+%   drawer pulled or pushed behind the robot's own hand carries its contents along, and
+%   only its percept says how far.
 
 objects_expected(Seen, Expected) :-
     forall(( member(O, Seen), unseen_(O, _) ), retractall(unseen_(O, _))),
@@ -208,8 +212,14 @@ objects_expected(Seen, Expected) :-
             ( belief_(O, _, X, Y, Z, _, T),
               Now - T > Grace,
               \+ memberchk(O, Seen),
-              \+ holding_(_, O, _) ),
+              \+ holding_(_, O, _),
+              \+ in_drawer_unseen(O, Seen) ),
             Expected).
+
+in_drawer_unseen(Object, Seen) :-
+    at_member_(Drawer, Object),
+    articulation(Drawer, prismatic, _),
+    \+ memberchk(Drawer, Seen).
 
 % A thing seen (or put down) this recently is not looked for yet: one just let go may
 % still be settling, or hidden behind the arm that let it go.

@@ -17,7 +17,8 @@
 :- use_module('../designators/entities', [entity_radius/2]).
 :- use_module('../beliefs', [object_pose/2, object_location/2, robot_base_pose/1]).
 :- use_module('../ontology', [object_property/3]).
-:- use_module('../semantic_map', [furniture/2, furniture_size/2, furniture_pose/2]).
+:- use_module('../semantic_map', [furniture/2, furniture_size/2, furniture_pose/2,
+                                   container_region/4]).
 
 /** <module> Heuristics of gripping, lifting, carrying and putting down
 
@@ -201,7 +202,8 @@ object_height(Object, H) :-
 %
 %   Straight up from where the hand holds the entity: a few centimetres inside a
 %   cupboard, where a board may be close above, more in the open (on a worktop or a
-%   table, in the sink) and out of a drawer.
+%   table, in the sink), and out of a drawer so far that the entity's bottom clears
+%   the drawer's rim by `drawer_rim_clearance` (its front panel stands above the rim).
 %
 %   @throws plan_failure(hand_unavailable, Context) if the hand's position is unknown.
 
@@ -210,7 +212,11 @@ lift_position(Entity, Hand, [X, Y, Z], Grasp) :-
     heuristics:hand_position(Hand, [X, Y, Z0]),
     (   heuristics:furniture_at_point([X, Y], Furniture),
         furniture(Furniture, drawer)
-    ->  heuristics:robot_parameter(lift_height_drawer, H)
+    ->  heuristics:robot_parameter(lift_height_drawer, H0),
+        heuristics:robot_parameter(drawer_rim_clearance, Clearance),
+        once(container_region(Furniture, _, _, Rim)),
+        grip_height(Object, top, Grip),
+        H is max(H0, Rim + Clearance + Grip - Z0)
     ;   object_location(Object, in(Container)),
         \+ furniture(Container, sink),     % open above
         depth_inside_furniture([X, Y], Depth), Depth > 0.0

@@ -238,6 +238,18 @@ test(phantom_forgotten, true(Left-Gone == [cup_1]-[])) :-
     objects_unseen([cup_1]),
     findall(O, believed_object(O), Gone).
 
+% A fork in the drawer is not looked for in a frame that does not see the drawer: the
+% robot's hand hides the handle while it pulls, and the fork has moved out with it.
+% Once the drawer is seen again, the fork is looked for where the drawer took it.
+test(drawer_contents_expected_with_the_drawer, true(E1-E2 == []-[fork_1])) :-
+    fresh,
+    Drawer = _{type: drawer, pose: [2.0, 3.0, 0.72], properties: _{opening: 0.0}, name: drawer},
+    percept(fork, [2.0, 3.53, 0.70, 0.0], _{status: clean}, F),
+    belief_frame([F, Drawer], 1.0, _),
+    belief_frame([], 4.0, E1),
+    belief_frame([Drawer.put(properties, _{opening: 0.3})], 5.0, E),
+    findall(O, member([O|_], E), E2).
+
 % A fork seen on the floor is dirty from then on, even where it looks clean.
 test(fallen_is_dirty, true(S-S2 == dirty-dirty)) :-
     fresh,
