@@ -44,7 +44,8 @@ TURN_MIN_RATE = 0.01        # rad/s: slower rotation is rounding of the pose
 @dataclass(frozen=True)
 class RunResult:
     """The outcome of one run of a goal. ``verified`` is the simulator's ground-truth
-    check of the goal after the run (None where there is none); ``odometry`` how far the
+    check of the goal after the run (None where there is none) and ``verified_problems``
+    what that check found wrong; ``odometry`` how far the
     base drove (m), turned on the spot and turned in all (degrees), and the hands moved
     (m)."""
 
@@ -61,11 +62,12 @@ class RunResult:
     statistics: dict[str, dict[str, Any]] = field(default_factory=dict)
     odometry: dict[str, float] = field(default_factory=dict)
     verified: bool | None = None
+    verified_problems: list[str] = field(default_factory=list)
     transformations: list[str] = field(default_factory=list)
 
     def summary(self) -> dict[str, Any]:
         return {"goal": self.goal, "seed": self.seed, "success": self.success,
-                "verified": self.verified,
+                "verified": self.verified, "verified_problems": self.verified_problems,
                 "sim_time_s": round(self.sim_time_s, 3), "wall_time_s": round(self.wall_time_s, 3),
                 "failures": self.failures, "injected_faults": self.injected_faults,
                 "final_failure": self.failure, "failure_kinds": failure_kinds(self.failures),

@@ -16,7 +16,8 @@ def format_summary(result: RunResult) -> str:
     lines = [f"goal: {result.goal}",
              f"seed: {result.seed}",
              f"success: {'yes' if result.success else 'no'}",
-             f"goal holds in the simulator: {VERDICT[result.verified]}",
+             f"goal holds in the simulator: {VERDICT[result.verified]}"
+             + "".join(f"\n  {problem}" for problem in result.verified_problems),
              f"simulated time: {result.sim_time_s:.1f} s (wall {result.wall_time_s:.1f} s)"]
     if result.failure:
         lines.append(f"failed with: {result.failure['kind']} in {result.failure['goal']}")

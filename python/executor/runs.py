@@ -67,11 +67,12 @@ def make_sim(settings: RunSettings, seed: int) -> Any:
     return Sim(world=settings.world, seed=seed, gui=settings.gui, faults=faults)
 
 
-def ground_truth(sim: Any, goal: str) -> bool | None:
-    """The simulator's own check that the goal holds after the run; None where the
-    simulator has no check for it."""
-    from sim.verification import verify_goal
-    return verify_goal(sim, goal)
+def ground_truth(sim: Any, goal: str) -> tuple[bool | None, list[str]]:
+    """The simulator's own check that the goal holds after the run, with what it found
+    wrong; None (and no problems) where the simulator has no check for it."""
+    from sim.verification import goal_verdict
+    verdict = goal_verdict(sim, goal)
+    return (None, []) if verdict is None else (verdict.holds, list(verdict.problems))
 
 
 def run_once(kb: KnowledgeBase, settings: RunSettings, goal: str, seed: int,
@@ -82,7 +83,8 @@ def run_once(kb: KnowledgeBase, settings: RunSettings, goal: str, seed: int,
     try:
         result = Executive(sim, kb, trace).run(goal, seed, time_limit=settings.time_limit,
                                                transform=settings.transform)
-        return dataclasses.replace(result, verified=ground_truth(sim, goal))
+        verified, problems = ground_truth(sim, goal)
+        return dataclasses.replace(result, verified=verified, verified_problems=problems)
     finally:
         trace.close()
         sim.close()
