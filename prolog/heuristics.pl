@@ -556,6 +556,20 @@ location_litter(Location, Entity, Thing, Destination) :-
     member(Thing, Things),
     litter_destination(Thing, Destination).
 
+%   parking_spot(+Location, +Entity, -Hand, -Spot): the entity is held with Hand, and
+%   Spot (a location designator) is a free spot for it on the surface Location is on,
+%   nearest the robot: where it waits while both hands clear Location.  Fails when the
+%   entity is not in a hand or Location names no surface.
+parking_spot(Location, Entity, Hand, some(location, [on(Surface), for(Object)])) :-
+    atom(Entity),
+    designator_reference(Entity, Object),
+    held_with(Object, Hand),
+    (   Location = some(location, Props)
+    ->  true
+    ;   designator_description(Location, some(location, Props))
+    ),
+    memberchk(on(Surface), Props).
+
 litter_destination(Thing, Destination) :-
     (   object_property(Thing, status, dirty)
     ->  Destination = some(location, [in(sink)])

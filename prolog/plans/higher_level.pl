@@ -167,15 +167,28 @@ plans:plan(entity_transported(Entity, Location),
                                retry(seq([ tell(entity_released(Entity)), achieve(arms_idle),
                                            tell(object_moved(Entity)),
                                            achieve(entity_perceived(Entity)) ]))),
-                      % the spot is still taken by something seen there now: take that
-                      % away first, with the free hand, then put the entity down
+                      % the spot is still taken by something seen there now: put the
+                      % entity down beside it, take the litter away with a free hand,
+                      % then carry the entity on from where it waits
                       recovery(location_occupied, 2,
-                               retry(seq([achieve(location_cleared(Location, Entity))]))) ],
+                               retry(seq([ achieve(entity_parked(Entity, Location)),
+                                           achieve(location_cleared(Location, Entity)) ]))) ],
           description: "Carry a perceived entity to a location with the hand that suits both ends."
         }).
 
-% Clearing a spot: what stands where the entity is to go is taken away first, with the
-% hand that is free (the other may hold the entity meanwhile).
+% Waiting beside a littered spot: the held entity goes down at a free spot of the same
+% surface, so that the arm holding it is not in the way of the one that clears.
+plans:plan(entity_parked(Entity, Location),
+    plan{ level: higher_level,
+          inputs: [entity-Entity, location-Location],
+          heuristics: [ parking_spot(Location, Entity, Hand, Spot0),
+                        designator_id(Spot0, Spot) ],
+          subgoals: seq([achieve(entity_put_down(Entity, Spot, Hand))]),
+          description: "Put a held entity down beside the location it is meant for, on the same surface, to have both hands free."
+        }).
+
+% Clearing a spot: what stands where the entity is to go is taken away first, with a
+% free hand.
 plans:plan(location_cleared(Location, Entity),
     plan{ level: higher_level,
           inputs: [location-Location, entity-Entity],
@@ -242,6 +255,8 @@ plans:outcome_goal(entity_opened).
 plans:outcome_goal(entity_closed).
 plans:outcome_goal(deferred_containers_closed).
 
+plans:holds(entity_parked(Entity, _)) :-
+    \+ heuristics:entity_in_hand(Entity, any).
 plans:holds(location_cleared(Location, Entity)) :-
     \+ heuristics:location_litter(Location, Entity, _, _).
 plans:holds(entity_transported(Entity, Location)) :-

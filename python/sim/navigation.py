@@ -116,13 +116,12 @@ class FloorGrid:
         """A shortcut A* path from start to goal (both included), or None if there is none.
 
         The start cell may lie inside the footprint margin (the robot stands close to
-        furniture after a reach); the search leaves it for free cells.
+        furniture after a reach, or a door it opened swung towards it); the search leaves
+        it through cells of growing clearance for free cells.
         """
         if not self.free(*goal):
             return None
         s, g = self.cell(*start), self.cell(*goal)
-        if self.clearance_at(*start) < FOOTPRINT - 0.06:
-            return None
         frontier = [(0.0, 0.0, s)]
         came: dict[tuple[int, int], tuple[int, int] | None] = {s: None}
         cost = {s: 0.0}

@@ -295,6 +295,23 @@ test(one_location_designator_for_two_put_downs, true(D >= 0.1)) :-
     heuristics:location_point(L, Fork, [X, Y, _]),        % not where the pot now stands
     D is sqrt((X - PX)**2 + (Y - PY)**2).
 
+% A plate in the right hand, its cover spot taken by a dirty cup: it waits on the same
+% table, at a free spot clear of the cup, while the hands clear the spot.
+test(plate_parked_beside_a_littered_cover, true(Hand-D == right-true)) :-
+    kitchen,
+    percept(cup, [2.5, 0.91, 0.79, 0.0], _{colour: yellow, status: dirty}, Litter),
+    belief_percepts([Litter], 2.0, [Cup]),
+    designator_create(some(entity, [type(plate)]), Plate),
+    designator_bind(Plate, plate_1),
+    belief_objects:belief_holding(right, plate_1),
+    designator_create(some(location, [on(table), at(preferred_seating_location(alice, table)),
+                                      matches(entity_cover_location(plate))]), Cover),
+    heuristics:parking_spot(Cover, Plate, Hand, Spot0),
+    heuristics:designator_id(Spot0, Spot),
+    heuristics:location_point(Spot, Plate, [X, Y, Z]),
+    object_pose(Cup, [CX, CY, _, _]),
+    (   Z =:= 0.74, sqrt((X - CX)**2 + (Y - CY)**2) > 0.15 -> D = true ; D = false ).
+
 test(standing_for_table, true(L >= 3)) :-
     kitchen,
     findall(P, designator_solution(some(location, [standing_for(table)]), P), Ps),
