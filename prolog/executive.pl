@@ -255,6 +255,7 @@ tellable(entity_released(_)).
 tellable(closing_deferred(_)).
 tellable(hands_checked).
 tellable(closing_done(_)).
+tellable(standing_pose_rejected(_)).
 
 tell_fact(belief_holding(Hand, Entity)) :-
     heuristics:entity_object(Entity, Object),
@@ -279,6 +280,8 @@ tell_fact(closing_deferred(Container)) :-
     ).
 tell_fact(closing_done(Container)) :-
     retractall(heuristics:closing_deferred(Container)).
+tell_fact(standing_pose_rejected([X, Y|_])) :-
+    assertz(heuristics:standing_pose_rejected(X, Y)).
 tell_fact(entity_released(Entity0)) :-      % every hand that holds it (both for a pot)
     heuristics:designator_id(Entity0, Entity),
     (   designator_reference(Entity, Object)
@@ -363,7 +366,8 @@ executive_reset :-
     designators_reset,
     retractall(heuristics:designator_memo(_, _)),
     retractall(heuristics:grip_record(_, _, _, _)),
-    retractall(heuristics:closing_deferred(_)).
+    retractall(heuristics:closing_deferred(_)),
+    retractall(heuristics:standing_pose_rejected(_, _)).
 
 %!  plan_dict(+Plan, -Dict) is det.
 %

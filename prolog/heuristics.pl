@@ -38,7 +38,7 @@ own under heuristics/, imported here so that plans call them all as heuristics:G
 
 Those modules call the core helpers here module-qualified (heuristics:entity_object/2).
 The run's memory is kept here as dynamic predicates, which executive.pl resets:
-designator_memo/2, grip_record/4 and closing_deferred/1.
+designator_memo/2, grip_record/4, closing_deferred/1 and standing_pose_rejected/2.
 
     ?- heuristics:view_pose(cupboard, Pose, Tilt).
 */
@@ -442,16 +442,27 @@ standing_pose_for_point([X, Y], Hand, Nearer, [SX, SY, SYaw], Shift) :-
 
 %   free_standing_pose(+Pose, +Normal, -XY): Pose, or the nearest of a few poses beside
 %   it along the face or a little further back, whose footprint the geometry oracle
-%   does not report blocked (by an obstacle in the way); Pose itself when all are.
+%   does not report blocked (by an obstacle in the way) and from which the arm has not
+%   failed to reach before (standing_pose_rejected/2); Pose itself when all are.
 free_standing_pose([X, Y, _], [NX, NY], [FX, FY]) :-
     (   member(Along-Back, [0.0-0.0, 0.15-0.0, -0.15-0.0, 0.0-0.1, 0.3-0.0, -0.3-0.0]),
         FX is X - NY*Along + NX*Back,
         FY is Y + NX*Along + NY*Back,
+        \+ rejected_near(FX, FY),
         geometric_property(base_pose_free(FX, FY), Answer),
         Answer \== false
     ->  true
     ;   FX = X, FY = Y
     ).
+
+%   standing_pose_rejected(?X, ?Y): the arm failed to reach what it was to put down
+%   from a base standing at X, Y in this run (told by a plan's recovery).
+:- dynamic standing_pose_rejected/2.
+
+rejected_near(X, Y) :-
+    standing_pose_rejected(RX, RY),
+    (X - RX)**2 + (Y - RY)**2 < 0.05**2,
+    !.
 
 shoulder_shift(Hand, Yaw, DX, DY) :-
     robot_parameter(shoulder_lateral, L0),

@@ -141,10 +141,13 @@ plans:plan(entity_put_down(Entity, Location, Hand),
                           achieve(entity_unhanded(Entity, Hand)),
                           tell(belief_placed(Entity, Point)) ]),
           cleanup: [arms_idle],
-          recover: [location_occupied, navigation_blocked],
+          recover: [location_occupied, navigation_blocked, location_unreachable],
           recovery: [ % the spot is taken: choose again (another free spot, if any)
                       recovery(location_occupied, 1, retry(seq([]))),
-                      recovery(navigation_blocked, 2, retry(seq([achieve(robot_backed_off(0.15))]))) ],
+                      recovery(navigation_blocked, 2, retry(seq([achieve(robot_backed_off(0.15))]))),
+                      % the arm does not reach the spot from here: stand elsewhere
+                      recovery(location_unreachable, 2,
+                               retry(seq([tell(standing_pose_rejected(Pose))]))) ],
           description: "Put the held entity down at a free spot of the location."
         }).
 

@@ -63,6 +63,21 @@ test(expanded_recoveries_decide, [true(Steps == [achieve(arm_at_idle_pose(left))
     term_string(Step, Goal),
     Steps = [achieve(Step)].
 
+% Where the arm did not reach the spot to put a plate down from where the robot stood,
+% the retry stands elsewhere.
+test(put_down_stands_elsewhere_after_an_unreachable_spot, [true(D > 0.1)]) :-
+    kb_reset,
+    failure(location_unreachable, F),
+    recovery_decision(entity_put_down(desig_1, desig_2, right), F, 1,
+                      retry(seq([tell(standing_pose_rejected(_))]))),
+    heuristics:put_down_standing_pose([2.5, 0.91, 0.74], right, Pose1),
+    format(string(Fact), "~k", [standing_pose_rejected(Pose1)]),
+    executive_tell(Fact, ok),
+    heuristics:put_down_standing_pose([2.5, 0.91, 0.74], right, Pose2),
+    Pose1 = [X1, Y1|_], Pose2 = [X2, Y2|_],
+    D is sqrt((X1 - X2)**2 + (Y1 - Y2)**2),
+    executive:executive_reset.
+
 test(every_recovery_names_a_known_kind, [true(Bad == [])]) :-
     findall(K, ( plans:plan_slot(_, recovery, Rs), member(recovery(K, _, _), Rs),
                  \+ beliefs:failure_kind(K) ), Bad).
