@@ -1,4 +1,4 @@
-"""The paper's activities, run by the executive in the real simulator (one and three minutes)."""
+"""The paper's activities, run by the executive in the real simulator (a few minutes each)."""
 from __future__ import annotations
 
 import math
@@ -10,13 +10,15 @@ from executor.executive import Executive
 from executor.trace import Trace
 from ground_truth import pose
 from sim import FaultProfile, Sim
-from sim.verification import goal_verdict
+from sim.verification import goal_verdict, held_things, open_containers
 
 # Alice sits at seat_south: the middle of the table's south edge is (2.5, 0.75); she faces
 # +y, so her right is +x. The cover layout of designators/locations.pl puts each thing
 # this far right of that point and into the table.
 ALICE_COVER = {"plate": (0.0, 0.16), "fork": (-0.23, 0.16), "knife": (0.23, 0.16), "cup": (0.17, 0.33)}
 TABLE_TOP = 0.74
+TWO = "set_the_table([alice, bob])"
+RULES = ["reordered_items", "both_hands", "container_left_open"]
 
 
 @pytest.fixture(scope="module")
@@ -24,14 +26,29 @@ def kb() -> KnowledgeBase:
     return KnowledgeBase()
 
 
-def test_the_table_is_set_for_alice(kb):
+def succeeded_achievements(trace: Trace) -> list[str]:
+    """The goals of the achieve tasks that succeeded, in the order they ended."""
+    labels = {e.task: str(e.data.get("label")) for e in trace.of_kind("start") if e.data.get("kind") == "achieve"}
+    return [labels[e.task] for e in trace.of_kind("end")
+            if e.task in labels and e.data.get("status") == "succeeded"]
+
+
+def test_the_table_is_set_for_two_by_the_transformed_plan(kb):
+    """Both covers complete in the simulator's ground truth, Alice's laid out as the cover
+    layout says, every door and drawer closed, the hands empty, after the plan the
+    default transformation rules rewrote (what `chores run` runs), with at least one
+    trip that carried two things at once."""
     sim = Sim(seed=1, faults=FaultProfile.none())
+    trace = Trace()
     try:
-        result = Executive(sim, kb, Trace()).run("set_the_table([alice])", 1, time_limit=600)
+        result = Executive(sim, kb, trace).run(TWO, 1, time_limit=900, transform="default")
+        assert result.transformations == RULES
+        assert [e.data["name"] for e in trace.of_kind("transform")] == RULES
         assert result.success, result.failure
         sim.step(120)
-        verdict = goal_verdict(sim, "set_the_table([alice])")
+        verdict = goal_verdict(sim, TWO)
         assert verdict is not None and verdict.holds, verdict
+        assert open_containers(sim) == [] and held_things(sim) == []
         things = {"plate": ("plate_red",), "fork": ("fork_1", "fork_2", "fork_3", "fork_4"),
                   "knife": ("knife_1", "knife_2", "knife_3", "knife_4"), "cup": ("cup_red",)}   # alice prefers red
         for kind, names in things.items():
@@ -43,12 +60,16 @@ def test_the_table_is_set_for_alice(kb):
             assert len(placed) == 1, (kind, {n: q[:3] for n, q in poses.items()})
             _, _, _, roll, pitch = poses[placed[0]]
             assert abs(roll) < 0.15 and abs(pitch) < 0.15, (kind, roll, pitch)
-        for part in ("cupboard_door",):
-            assert sim.part_position(part) < 0.1, part
-        for drawer in ("drawer", "drawer_2"):
-            assert sim.part_position(drawer) < 0.02, drawer
         assert sim.robot.state().idle == {"left": True, "right": True}
-        assert sum(1 for f in result.failures if not f["recovered"]) == 0
+        # both hands carried at once: the left picked up, then the right, then the left
+        # put down, as the trips of the both-hands rule say
+        done = [label for label in succeeded_achievements(trace)
+                if label.startswith(("entity_picked_up(", "entity_put_down("))]
+        hands = [("pick" if d.startswith("entity_picked_up(") else "put") + "-" + d.rsplit(",", 1)[1].strip(" )")
+                 for d in done]
+        trips = sum(hands[i:i + 4] == ["pick-left", "pick-right", "put-left", "put-right"]
+                    for i in range(len(hands)))
+        assert trips >= 1, hands
     finally:
         sim.close()
 

@@ -1,5 +1,5 @@
-"""Plan transformations: selected on the command line, printed as they will run, and a
-transformed table setting for two in the real simulator (a few minutes)."""
+"""Plan transformations: selected on the command line and printed as they will run. The
+transformed table setting for two runs in the real simulator in test_activities.py."""
 from __future__ import annotations
 
 import json
@@ -8,16 +8,10 @@ import pytest
 
 from executor.bridge import KBError, KnowledgeBase
 from executor.cli import main
-from executor.executive import Executive
 from executor.runs import transformation_names
-from executor.trace import Trace
-from sim import FaultProfile, Sim
-from sim.verification import goal_verdict, held_things, open_containers
 
 RULES = ["reordered_items", "both_hands", "container_left_open"]
 TWO = "set_the_table([alice, bob])"
-# A seed with no faults where the untransformed plan sets the table for two as well.
-SEED = 1
 
 
 @pytest.fixture(scope="module")
@@ -79,40 +73,3 @@ def test_a_run_records_the_rules_and_a_plan_they_do_not_match_runs_as_written(tm
 def test_an_unknown_name_reaches_python_as_an_error(kb):
     with pytest.raises(KBError, match="Unknown transformation two_arms"):
         transformation_names(kb, "two_arms")
-
-
-def succeeded_achievements(trace: Trace) -> list[str]:
-    """The goals of the achieve tasks that succeeded, in the order they ended."""
-    labels = {e.task: str(e.data.get("label")) for e in trace.of_kind("start") if e.data.get("kind") == "achieve"}
-    return [labels[e.task] for e in trace.of_kind("end")
-            if e.task in labels and e.data.get("status") == "succeeded"]
-
-
-@pytest.mark.skip(reason="fails on the merged tree (hand_unavailable for a fork in the transformed "
-                         "trip; see the closing note) and takes five minutes: the suite keeps under ten")
-def test_the_table_for_two_set_by_the_transformed_plan(kb):
-    """Every cover complete, every door and drawer closed, the hands empty: in the
-    simulator's ground truth, after the plan the default rules rewrote."""
-    sim = Sim(seed=SEED, faults=FaultProfile.none())
-    trace = Trace()
-    try:
-        result = Executive(sim, kb, trace).run(TWO, SEED, time_limit=900, transform="default")
-        assert result.transformations == RULES
-        applied = [e.data["name"] for e in trace.of_kind("transform")]
-        assert applied == RULES, applied
-        assert result.success, result.failure
-        sim.step(120)
-        verdict = goal_verdict(sim, TWO)
-        assert verdict is not None and verdict.holds, verdict
-        assert open_containers(sim) == [] and held_things(sim) == []
-        # both hands carried at once: the left picked up, then the right, then the left
-        # put down, as the trips of the both-hands rule say
-        done = [label for label in succeeded_achievements(trace)
-                if label.startswith(("entity_picked_up(", "entity_put_down("))]
-        hands = [("pick" if d.startswith("entity_picked_up(") else "put") + "-" + d.rsplit(",", 1)[1].strip(" )")
-                 for d in done]
-        trips = sum(hands[i:i + 4] == ["pick-left", "pick-right", "put-left", "put-right"]
-                    for i in range(len(hands)))
-        assert trips >= 1, hands
-    finally:
-        sim.close()
