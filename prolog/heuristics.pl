@@ -74,6 +74,7 @@ robot_parameter(finger_velocity, 0.05).      % m/s
 robot_parameter(lift_height, 0.12).
 robot_parameter(lift_height_inside, 0.03).   % under a cupboard's board
 robot_parameter(lift_height_drawer, 0.15).   % out of a drawer, at least
+robot_parameter(withdraw_reach, 0.42).     % the nearest a held thing is drawn back to, in front of the base
 robot_parameter(drawer_rim_clearance, 0.08). % a held thing's bottom over a drawer's rim (its front is 4.5 cm above)
 robot_parameter(two_hand_lift_height, 0.25). % a pot over what stands beside it
 robot_parameter(two_hand_carry_bottom, 1.05). % and its bottom over a colander on the worktop, m

@@ -6,6 +6,7 @@
             hands_shifted/5,            % +Object, +[X, Y], +DZ, -Left, -Right
             two_hand_lift/4,            % +Entity, -Left, -Right, -Grasps
             retract_points/5,           % +Entity, +Hand, -Out, -Carry, -Grasp
+            withdraw_distance/2,        % +Out, -Distance
             drop_trajectory/6,          % +Entity, +Hand, +Point, -Approach, -Put, -Grasp
             two_hand_drop/7,            % +Entity, +Point, -LeftApproach, -RightApproach, -Left, -Right, -Grasps
             retreat_position/4,         % +Hand, +Entity, -Position, -Grasp
@@ -287,6 +288,19 @@ retract_points(Entity, Hand, Out, [CX, CY, CZ], Grasp) :-
     CX is BX + Forward*cos(BYaw) - Side*sin(BYaw),
     CY is BY + Forward*sin(BYaw) + Side*cos(BYaw),
     CZ = 0.95.
+
+%!  withdraw_distance(+Out, -Distance) is det.
+%
+%   How far the base backs off, the arm held still, so that the point Out the hand is
+%   to withdraw to lies `withdraw_reach` in front of the base, where the arm can draw a
+%   held thing back to (a plate taken from a low shelf is withdrawn close to the body);
+%   at most 0.35 m.
+
+withdraw_distance([X, Y|_], Distance) :-
+    robot_base_pose([BX, BY, Yaw]),
+    heuristics:robot_parameter(withdraw_reach, Reach),
+    Ahead is (X - BX)*cos(Yaw) + (Y - BY)*sin(Yaw),
+    Distance is min(0.35, max(0.05, Reach - Ahead)).
 
 depth_inside_furniture(XY, Depth) :-
     (   heuristics:furniture_at_point(XY, Furniture),

@@ -132,10 +132,22 @@ plans:plan(entity_retracted(Entity, Hand),
                             seq([ achieve(hand_at_pose_via(Hand, Out, Grasp, [])),
                                   achieve(hand_at_pose(Hand, Carry, Grasp)) ])),
           recover: [location_unreachable],
-          % The straight way back is out of reach: withdraw on a planned path.
+          % The straight way back is out of reach: withdraw on a planned path; where the
+          % arm cannot draw the entity back so near the body, back the base off with it.
           recovery: [ recovery(location_unreachable, 1,
-                               retry(seq([achieve(entity_withdrawn_planned(Entity, Hand))]))) ],
+                               retry(seq([achieve(entity_withdrawn_planned(Entity, Hand))]))),
+                      recovery(location_unreachable, 2,
+                               retry(seq([achieve(entity_withdrawn_by_base(Entity, Hand, Out))]))) ],
           description: "Withdraw the lifted entity out of the furniture and hold it in the carry pose."
+        }).
+
+plans:plan(entity_withdrawn_by_base(Entity, Hand, Out),
+    plan{ level: basic_manipulation,
+          inputs: [entity-Entity, hand-Hand, location-Out],
+          heuristics: [one_hand(Hand), withdraw_distance(Out, Distance)],
+          subgoals: monitor(not(touching(Hand)), entity_lost,
+                            achieve(robot_backed_off(Distance))),
+          description: "Back the base off with the held entity, the arm held still, until the point the hand withdraws to is far enough in front of the base for the arm to reach."
         }).
 
 plans:plan(entity_retracted(_Entity, both),
