@@ -134,15 +134,29 @@ waypoint(Part, From, To, N, I, [X, Y, Z, Yaw]) :-
 %
 %   Where to stand to move Part to Target: outside the swing of a door, on the side of
 %   its handle; in front of a drawer with room for it to slide out, or, to push it
-%   shut, in front of its middle.
+%   shut, in front of its middle.  To close a door believed open wider than the opening
+%   plan turns it (a sticky door pulled again), the pose moves with the handle, where
+%   it keeps clear of the door as it stands.
 
-articulation_working_pose(Part, _Target, [X, Y, Yaw]) :-
+articulation_working_pose(Part, Target, [X, Y, Yaw]) :-
     door_geometry(Part, Container, Sign, HU, HV, R), !,
     furniture_pose(Container, [_, _, FYaw]),
     U is HU + R + 0.19,
     V is HV - Sign*(R + 0.31),
-    furniture_world(Container, U, V, X, Y),
-    Yaw is FYaw + pi.
+    furniture_world(Container, U, V, X0, Y0),
+    Yaw is FYaw + pi,
+    door_open_angle(Usual),
+    articulation_opening(Part, Opening),
+    (   Target == closed,
+        Opening > Usual + 0.1,
+        handle_position(Part, Usual, [UX, UY, _]),
+        handle_position(Part, Opening, [OX, OY, _]),
+        X1 is X0 + OX - UX,
+        Y1 is Y0 + OY - UY,
+        clear_of_door_at([X1, Y1], Part, Opening)
+    ->  X = X1, Y = Y1
+    ;   X = X0, Y = Y0
+    ).
 articulation_working_pose(Part, closed, [X, Y, Yaw]) :-
     furniture(Part, drawer), !,
     furniture_size(Part, [D|_]),

@@ -96,4 +96,22 @@ test(drawer_push_part_way_when_far_out) :-
     assertion(abs(Reach - 0.70) < 0.001),
     assertion(EY < 3.3).
 
+% To close a cupboard door seen open wider than the opening plan turns it, the robot
+% stands as far from the handle as it does at the usual angle, clear of the door.
+test(door_closed_from_where_its_handle_is, true(abs(D1 - D0) < 1.0e-6)) :-
+    kb_reset,
+    articulations:door_open_angle(Usual),
+    belief_percepts([_{type: door, pose: [4.5, 3.0, 1.0], properties: _{angle: Usual},
+                       name: cupboard_door}], 1.0, _),
+    articulations:articulation_working_pose(cupboard_door, closed, [X0, Y0, _]),
+    articulations:handle_position(cupboard_door, Usual, [HX0, HY0, _]),
+    belief_percepts([_{type: door, pose: [4.5, 3.0, 1.0], properties: _{angle: 1.9},
+                       name: cupboard_door}], 2.0, _),
+    articulations:articulation_working_pose(cupboard_door, closed, [X1, Y1, _]),
+    articulations:handle_position(cupboard_door, 1.9, [HX1, HY1, _]),
+    assertion(X1 > X0 + 0.1),
+    D0 is sqrt((HX0 - X0)**2 + (HY0 - Y0)**2),
+    D1 is sqrt((HX1 - X1)**2 + (HY1 - Y1)**2),
+    kb_reset.
+
 :- end_tests(geometry).
