@@ -141,13 +141,12 @@ plans:plan(entity_put_down(Entity, Location, Hand),
                           achieve(entity_unhanded(Entity, Hand)),
                           tell(belief_placed(Entity, Point)) ]),
           cleanup: [arms_idle],
-          recover: [location_occupied, navigation_blocked, location_unreachable],
-          recovery: [ % the spot is taken: choose again (another free spot, if any)
-                      recovery(location_occupied, 1, retry(seq([]))),
-                      recovery(navigation_blocked, 2, retry(seq([achieve(robot_backed_off(0.15))]))),
-                      % the arm does not reach the spot from here: stand elsewhere
-                      recovery(location_unreachable, 2,
-                               retry(seq([tell(standing_pose_rejected(Pose))]))) ],
+          recover: [navigation_blocked, location_unreachable],
+          recovery: [ recovery(navigation_blocked, 2, retry(seq([achieve(robot_backed_off(0.15))]))),
+                      % the arm does not reach the spot from where the robot stands: the
+                      % plan that carries the entity chooses again, and not this pose
+                      recovery(location_unreachable, 1,
+                               propagate(seq([tell(standing_pose_rejected(Pose))]))) ],
           description: "Put the held entity down at a free spot of the location."
         }).
 
@@ -162,7 +161,7 @@ plans:plan(entity_transported(Entity, Location),
           cleanup: [deferred_containers_closed],
           recover: [grip_failure, location_unreachable, entity_lost, location_occupied],
           recovery: [ recovery(grip_failure, 1, retry(seq([achieve(grippers_dried)]))),
-                      recovery(location_unreachable, 1,
+                      recovery(location_unreachable, 2,
                                retry(seq([ tell(hands_checked), achieve(arms_idle),
                                            tell(object_moved(Entity)),
                                            achieve(entity_perceived(Entity)) ]))),
@@ -170,10 +169,13 @@ plans:plan(entity_transported(Entity, Location),
                                retry(seq([ tell(entity_released(Entity)), achieve(arms_idle),
                                            tell(object_moved(Entity)),
                                            achieve(entity_perceived(Entity)) ]))),
-                      % the spot is still taken by something seen there now: put the
-                      % entity down beside it, take the litter away with a free hand,
-                      % then carry the entity on from where it waits
-                      recovery(location_occupied, 2,
+                      % the spot was found taken on arrival: choose the spot again (the
+                      % put-down is planned anew), another free one of the same place
+                      % if there is one; still taken by something seen there now: put
+                      % the entity down beside it, take the litter away with a free
+                      % hand, then carry the entity on from where it waits
+                      recovery(location_occupied, 1, retry(seq([]))),
+                      recovery(location_occupied, 3,
                                retry(seq([ achieve(entity_parked(Entity, Location)),
                                            achieve(location_cleared(Location, Entity)) ]))) ],
           description: "Carry a perceived entity to a location with the hand that suits both ends."

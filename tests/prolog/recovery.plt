@@ -47,7 +47,7 @@ test(failures_become_facts, [true(Kinds == [entity_lost])]) :-
 
 test(decision_crosses_as_a_dict, [true(A-R == retry-null)]) :-
     failure(location_occupied, F),
-    executive_recovery("entity_put_down(desig_1, desig_2, right)", none, F, 1, D),
+    executive_recovery("entity_transported(desig_1, desig_2)", none, F, 1, D),
     get_dict(action, D, A),
     get_dict(recovery, D, R).
 
@@ -63,13 +63,22 @@ test(expanded_recoveries_decide, [true(Steps == [achieve(arm_at_idle_pose(left))
     term_string(Step, Goal),
     Steps = [achieve(Step)].
 
+% A spot found taken on arrival is chosen again (the put-down planned anew); taken
+% again, the carried thing waits beside it while the hands clear it.
+test(taken_spot_chosen_again_then_cleared, [true(S1-S2 =@= seq([])-seq([achieve(entity_parked(desig_1, desig_2)),
+                                                                       achieve(location_cleared(desig_2, desig_1))]))]) :-
+    failure(location_occupied, F),
+    recovery_decision(entity_transported(desig_1, desig_2), F, 1, retry(S1)),
+    recovery_decision(entity_transported(desig_1, desig_2), F, 2, retry(S2)).
+
 % Where the arm did not reach the spot to put a plate down from where the robot stood,
-% the retry stands elsewhere.
+% the put-down fails with the pose remembered, and the put-down planned anew stands
+% elsewhere.
 test(put_down_stands_elsewhere_after_an_unreachable_spot, [true(D > 0.1)]) :-
     kb_reset,
     failure(location_unreachable, F),
     recovery_decision(entity_put_down(desig_1, desig_2, right), F, 1,
-                      retry(seq([tell(standing_pose_rejected(_))]))),
+                      propagate(seq([tell(standing_pose_rejected(_))]))),
     heuristics:put_down_standing_pose([2.5, 0.91, 0.74], right, Pose1),
     format(string(Fact), "~k", [standing_pose_rejected(Pose1)]),
     executive_tell(Fact, ok),
