@@ -118,6 +118,19 @@ def main(argv: list[str] | None = None) -> int:
     return 0
 
 
+def revision() -> str:
+    """`` at commit X`` for the tree the figures were made on (`` at commit X with changes``
+    when it differs from X), or nothing outside a git checkout."""
+    try:
+        head = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, text=True,
+                              capture_output=True, check=True).stdout.strip()
+        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no", "--", "prolog", "python",
+                                "models"], cwd=ROOT, text=True, capture_output=True, check=True).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        return ""
+    return f" at commit {head}" + (" with changes" if dirty else "")
+
+
 def document(args: argparse.Namespace, goal: str, trials: dict[str, Any], shown: dict[str, Any],
              pasta: dict[str, Any], levels: dict[str, int], steps: list[tuple[str, float]],
              total: float) -> str:
@@ -127,8 +140,8 @@ def document(args: argparse.Namespace, goal: str, trials: dict[str, Any], shown:
     out = [
         "# Evaluation: the paper's figures, reproduced",
         "",
-        f"Made by `{make}` on {datetime.date.today().isoformat()}, on {os.cpu_count()} cores, "
-        f"in {minutes(total)} of wall time. The commands it ran, and how long each took:",
+        f"Made by `{make}` on {datetime.date.today().isoformat()}{revision()}, on {os.cpu_count()} "
+        f"cores, in {minutes(total)} of wall time. The commands it ran, and how long each took:",
         "",
         "| command | wall time |", "|---|---|",
         *[f"| `{line}` | {minutes(seconds)} |" for line, seconds in steps],
