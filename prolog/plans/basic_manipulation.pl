@@ -101,8 +101,12 @@ plans:plan(entity_gripped(Entity, both),
                                 achieve(hand_gripping_with_end_vel(right, Velocity, EndVelocity)) ]),
                           tell(belief_holding(both, Entity)) ]),
           recover: [grip_failure],
+          % one hand slipped (a wet gripper), the other may hold its handle: let go with
+          % both before the arms go back, so that the gripper can be dried
           recovery: [ recovery(grip_failure, 1,
-                               propagate(seq([tell(belief_released(both)), achieve(arms_idle)]))) ],
+                               propagate(seq([ tell(belief_released(both)),
+                                               achieve(empty_grippers_opened),
+                                               achieve(arms_idle) ]))) ],
           description: "Grip the entity with both hands at its two handles."
         }).
 

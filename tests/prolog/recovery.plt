@@ -25,6 +25,13 @@ test(grip_plan_moves_the_arm_away_and_propagates, [true(Steps = [_, achieve(arms
     failure(grip_failure, F),
     recovery_decision(entity_gripped(desig_1, left), F, 1, propagate(seq(Steps))).
 
+% One hand of a two-hand grip slipped: both let go before the arms go back, so that the
+% hand that did grip its handle holds nothing when the grippers are dried.
+test(two_hand_grip_lets_go_with_both, [true(Steps == [tell(belief_released(both)), achieve(empty_grippers_opened),
+                                                      achieve(arms_idle)])]) :-
+    failure(grip_failure, F),
+    recovery_decision(entity_gripped(desig_1, both), F, 1, propagate(seq(Steps))).
+
 test(carrying_plan_dries_a_wet_gripper, [true(Steps == [achieve(grippers_dried)])]) :-
     failure(grip_failure, F),
     recovery_decision(entity_transported(desig_1, desig_2), F, 1, retry(seq(Steps))).
