@@ -30,7 +30,9 @@ test(grip_plan_moves_the_arm_away_and_propagates, [true(Steps = [_, achieve(arms
 test(two_hand_grip_lets_go_with_both, [true(Steps == [tell(belief_released(both)), achieve(empty_grippers_opened),
                                                       achieve(arms_idle)])]) :-
     failure(grip_failure, F),
-    recovery_decision(entity_gripped(desig_1, both), F, 1, propagate(seq(Steps))).
+    plans:plan(entity_gripped(desig_1, both), Plan),
+    memberchk(two_hand_grip(_, _, _, _, _, _), Plan.heuristics),      % the plan for both hands
+    recovery_decision(entity_gripped(desig_1, both), Plan.recovery, F, 1, propagate(seq(Steps))).
 
 test(carrying_plan_dries_a_wet_gripper, [true(Steps == [achieve(grippers_dried)])]) :-
     failure(grip_failure, F),
