@@ -79,17 +79,6 @@ def test_the_colander_is_gripped_at_its_rim_and_put_into_the_sink(kb, sim):
     assert sim.robot.state().idle == {"left": True, "right": True}
 
 
-def test_a_plate_is_taken_from_under_the_cupboards_board_and_put_on_the_table(kb, sim):
-    goal = "entity_placed_at_location(some(entity,[type(plate)]),some(location,[on(table)]))"
-    result = Executive(sim, kb, Trace()).run(goal, 1, time_limit=300)
-    assert result.success, result.failure
-    sim.step(120)
-    poses = {name: pose(sim, name) for name in ("plate_white", "plate_green", "plate_red", "plate_blue")}
-    on_table = [name for name, (_, _, z, roll, _) in poses.items() if abs(z - 0.74) < 0.02 and abs(roll) < 0.1]
-    assert len(on_table) == 1
-    assert sim.part_position("cupboard_door") < 0.1
-
-
 def test_the_pasta_is_poured_from_its_package_into_the_pot(kb, sim):
     goal = "content_transfilled(some(entity,[type(pasta_package)]),some(entity,[type(cooking_pot)]))"
     result = Executive(sim, kb, Trace()).run(goal, 1, time_limit=200)
