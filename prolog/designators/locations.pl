@@ -162,6 +162,15 @@ candidate_spot(Props, _, spot(Point, Table, 0)) :-
     X1 is X + cos(Yaw)*Inward,
     Y1 is Y + sin(Yaw)*Inward,
     maplist(round4, [X1, Y1, Z], Point).
+candidate_spot(Props, Entity, spot(Point, Container, Level)) :-
+    memberchk(in(C), Props),             % the spot of a level nearest to near/1's point,
+    memberchk(near(N), Props),           % off the grid (a pot under the tap's spout)
+    place_argument(C, Container),
+    point_argument(N, [NX, NY|_]),
+    container_region(Container, Level, Bottom, _),
+    nearest_point(Container, Entity, NX, NY, U, V),
+    furniture_world(Container, U, V, X, Y),
+    maplist(round4, [X, Y, Bottom], Point).
 candidate_spot(Props, Entity, Spot) :-
     (   memberchk(in(C), Props)
     ->  place_argument(C, Container),
@@ -247,6 +256,19 @@ grid_point(Furniture, Entity, U, V) :-
     member(U, Us),
     member(V, Vs).
 
+% The point of Furniture's top or level where Entity fits (as grid_point/4 has it)
+% nearest to X, Y.
+nearest_point(Furniture, Entity, X, Y, U, V) :-
+    furniture_size(Furniture, [D, W, _]),
+    placed_radius(Entity, R),
+    edge_margin(M),
+    HalfU is D/2 - R - M,
+    HalfV is W/2 - R - M,
+    HalfU >= 0, HalfV >= 0,
+    furniture_local(Furniture, X, Y, U0, V0),
+    U is max(-HalfU, min(HalfU, U0)),
+    V is max(-HalfV, min(HalfV, V0)).
+
 % Values from the middle outwards, so that generation order prefers the middle.
 axis_values(Length, R, M, Step, Values) :-
     Half is Length/2 - R - M,
@@ -320,11 +342,18 @@ cost_order(Props, Spots, Ordered) :-
     ),
     findall(Key-Spot,
             ( member(Spot, Spots),
-              spot_cost(Reference, Spot, Key)
+              (   memberchk(near(_), Props)
+              ->  near_cost(Reference, Spot, Key)
+              ;   spot_cost(Reference, Spot, Key)
+              )
             ),
             Pairs),
     keysort(Pairs, Sorted),
     pairs_values(Sorted, Ordered).
+
+% Near a point asked for, the distance alone counts (a pot under the tap's spout).
+near_cost([RX, RY|_], spot([X, Y, _], _, Order), Order-Cost) :-
+    Cost is round(sqrt((X-RX)**2 + (Y-RY)**2) * 1000).
 
 spot_cost(none, spot(_, _, Order), Order-0).
 spot_cost([RX, RY|_], spot([X, Y, _], Place, Order), Order-Cost) :-

@@ -312,6 +312,14 @@ test(plate_parked_beside_a_littered_cover, true(Hand-D == right-true)) :-
     object_pose(Cup, [CX, CY, _, _]),
     (   Z =:= 0.74, sqrt((X - CX)**2 + (Y - CY)**2) > 0.15 -> D = true ; D = false ).
 
+% The pot goes into the sink under the tap's spout, as near as it fits, not at the
+% grid's middle 10 cm away (where the stream missed its opening).
+test(pot_under_the_spout, true(D < 0.05)) :-
+    kitchen,
+    devices:tap_spout_position(tap, [SX, SY, SZ]),
+    once(designator_solution(some(location, [in(sink), near([SX, SY, SZ]), for(cooking_pot_1)]), [X, Y, _])),
+    D is sqrt((X - SX)**2 + (Y - SY)**2).
+
 test(standing_for_table, true(L >= 3)) :-
     kitchen,
     findall(P, designator_solution(some(location, [standing_for(table)]), P), Ps),
