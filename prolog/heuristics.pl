@@ -551,11 +551,14 @@ entity_at_location(Entity0, Location) :-
     designator_reference(Entity, Object),
     \+ hand_holding(_, Object),
     \+ object_stale(Object),
-    (   Location = some(location, Props)
-    ->  true
-    ;   designator_description(Location, some(location, Props))
-    ),
+    location_properties(Location, Props),
     location_contains(Props, Object).
+
+%   location_properties(+Location, -Props): the properties of a location designator,
+%   given as its description or its id.
+location_properties(some(location, Props), Props) :- !.
+location_properties(Location, Props) :-
+    designator_description(Location, some(location, Props)).
 
 %   location_litter(+Location, +Entity, -Thing, -Destination): each believed Thing that
 %   stands where Entity is to be put at Location, and where it goes instead: a dirty
@@ -576,10 +579,7 @@ parking_spot(Location, Entity, Hand, some(location, [on(Surface), for(Object)]))
     atom(Entity),
     designator_reference(Entity, Object),
     held_with(Object, Hand),
-    (   Location = some(location, Props)
-    ->  true
-    ;   designator_description(Location, some(location, Props))
-    ),
+    location_properties(Location, Props),
     memberchk(on(Surface), Props).
 
 litter_destination(Thing, Destination) :-

@@ -335,17 +335,15 @@ standing_on(CZ, Z) :-
 
 cost_order(Props, Spots, Ordered) :-
     (   memberchk(near(N), Props)
-    ->  point_argument(N, Reference)
+    ->  point_argument(N, Reference),
+        Cost = near_cost(Reference)
     ;   robot_base_pose([BX, BY, _])
-    ->  Reference = [BX, BY]
-    ;   Reference = none
+    ->  Cost = spot_cost([BX, BY])
+    ;   Cost = spot_cost(none)
     ),
     findall(Key-Spot,
             ( member(Spot, Spots),
-              (   memberchk(near(_), Props)
-              ->  near_cost(Reference, Spot, Key)
-              ;   spot_cost(Reference, Spot, Key)
-              )
+              call(Cost, Spot, Key)
             ),
             Pairs),
     keysort(Pairs, Sorted),
