@@ -16,6 +16,7 @@
 :- use_module(heuristics/searching).
 :- use_module(heuristics/table_setting).
 :- use_module(heuristics/cooking).
+:- use_module(heuristics/navigation).
 
 /** <module> Heuristics: the parameters that plans abstract from
 
@@ -35,6 +36,7 @@ own under heuristics/, imported here so that plans call them all as heuristics:G
     * heuristics/searching.pl: where to look and from where
     * heuristics/table_setting.pl: the items of a cover
     * heuristics/cooking.pl: switches, water, stirring, pouring
+    * heuristics/navigation.pl: the loose things the base drives around
 
 Those modules call the core helpers here module-qualified (heuristics:entity_object/2).
 The run's memory is kept here as dynamic predicates, which executive.pl resets:
@@ -409,8 +411,20 @@ grip_standing_pose(Entity, Hand, Pose) :-
         standing_pose_for_point([X, Y], Hand, Pose)
     ).
 
-put_down_standing_pose([X, Y, _Z], Hand, Pose) :-
-    standing_pose_for_point([X, Y], Hand, Pose).
+%   put_down_standing_pose(+Point, +Hand, -Pose): where to stand to put down at Point
+%   what Hand holds: the usual stand-off from the furniture, or a step nearer where the
+%   geometry oracle says the hand does not reach the point from there (a spot deep in
+%   the sink, put down with a side grasp).
+put_down_standing_pose([X, Y, Z], Hand, Pose) :-
+    (   hand_holding(Hand, Object),
+        Hand \== both,
+        robot_parameter(nearer_step, Step),
+        member(Nearer, [0.0, Step]),
+        standing_pose_for_point([X, Y], Hand, Nearer, Pose0, _),
+        drop_reachable_from(Object, Hand, [X, Y, Z], Pose0)
+    ->  Pose = Pose0
+    ;   standing_pose_for_point([X, Y], Hand, Pose)
+    ).
 
 %   standing_pose_for_point(+Point, +Hand, +Nearer, -Pose, -Shift): the furniture whose
 %   top or inside holds Point is worked at from its front (or, for a table, from its

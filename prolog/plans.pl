@@ -74,7 +74,7 @@ executive interprets it as data.
 %   The basic goals of the robot interface (python/sim) and the parameters they take.
 
 basic_goal(base_turn,     [angle, max_vel]).
-basic_goal(base_navigate, [x, y, yaw, waypoints, max_vel, end_vel]).
+basic_goal(base_navigate, [x, y, yaw, waypoints, max_vel, end_vel, avoid]).
 basic_goal(arm_joints,    [arm, angles, max_vel]).
 basic_goal(arm_pose,      [arm, position, grasp, yaw, via, planned]).
 basic_goal(arms_pose,     [left, right]).
@@ -350,7 +350,7 @@ check_recovery(Kinds, Recovery) :-
     ->  true
     ;   domain_error(recovery_action, Action)
     ),
-    (   arg(1, Action, Plan) -> check_node(Plan) ; true ).
+    (   compound(Action), arg(1, Action, Plan) -> check_node(Plan) ; true ).
 
 
 check_goal(Goal) :-

@@ -10,13 +10,16 @@
             handle_retreat/3,           % +Part, +Point, -Retreat
             articulation_path/4,        % +Part, +Target, -Via, -End
             drawer_pull_pose/3,         % +Drawer, +Hand, -Pose
+            free_working_pose/3,        % +Part, +Target, -Pose
             pulled/3,                   % +Drawer, +Point, -Pulled
             drawer_push/6               % +Drawer, -Hand, -Pose, -Start, -End, -Grasp
           ]).
 :- use_module(library(lists), [append/3]).
 :- use_module('../articulations', [handle_position/3, handle_normal/3,
                                    articulation_waypoints/3, articulation_working_pose/3,
-                                   articulation_target/3, articulation_opening/2]).
+                                   articulation_target/3, articulation_opening/2,
+                                   clear_of_open_doors/1, clear_of_door_opened/2]).
+:- use_module('../geometry', [geometric_property/2]).
 :- use_module('../semantic_map', [furniture/2, furniture_pose/2, furniture_size/2,
                                   hinge/2, articulation/3, furniture_world/5,
                                   furniture_local/5]).
@@ -135,6 +138,54 @@ handle_retreat(Part, [X, Y, Z|_], [RX, RY, Z]) :-
 articulation_path(Part, Target, Via, [X, Y, Z]) :-
     articulation_waypoints(Part, Target, Points),
     append(Via, [[X, Y, Z, _]], Points), !.
+
+%!  free_working_pose(+Part, +Target, -Pose) is det.
+%
+%   Where to stand to move Part to Target: its articulation_working_pose/3 where the
+%   geometry oracle does not report the base's footprint there blocked (an obstacle
+%   left on the floor); else the nearest of a few poses beside it along the front or a
+%   little further back that is free, keeps clear of the doors, and from which the
+%   handle is within reach; for a drawer to be pulled open, the pose the base steps
+%   back to must be free too. The working pose itself when none is.
+%
+%       ?- articulated_heuristics:free_working_pose(drawer, open, Pose).
+
+free_working_pose(Part, Target, Pose) :-
+    articulation_working_pose(Part, Target, Pose0),
+    (   floor_free_for(Part, Target, Pose0)
+    ->  Pose = Pose0
+    ;   Pose0 = [X0, Y0, Yaw],
+        member(Along-Back, [0.08-0.0, -0.08-0.0, 0.0-0.08, 0.16-0.0, -0.16-0.0,
+                            0.08-0.08, -0.08-0.08]),
+        X is X0 - sin(Yaw)*Along - cos(Yaw)*Back,
+        Y is Y0 + cos(Yaw)*Along - sin(Yaw)*Back,
+        Pose1 = [X, Y, Yaw],
+        floor_free_for(Part, Target, Pose1),
+        clear_of_open_doors(Pose1),
+        (   door(Part), Target == open -> clear_of_door_opened(Pose1, Part) ; true ),
+        handle_within_reach(Part, Pose1)
+    ->  Pose = Pose1
+    ;   Pose = Pose0
+    ).
+
+floor_free_for(Part, Target, [X, Y|_]) :-
+    base_free(X, Y),
+    (   drawer(Part), Target == open
+    ->  pulled(Part, [X, Y, 0.0], [PX, PY, _]),
+        base_free(PX, PY)
+    ;   true
+    ).
+
+base_free(X, Y) :-
+    geometric_property(base_pose_free(X, Y), Answer),
+    Answer \== false.
+
+handle_within_reach(Part, Pose) :-
+    (   hinge(Part, left) -> Hand = left ; Hand = right ),
+    articulation_opening(Part, Opening),
+    handle_position(Part, Opening, Handle),
+    geometric_property(within_reach_from(Hand, Pose, Handle, side), Answer),
+    Answer \== false.
 
 %!  drawer_pull_pose(+Drawer, +Hand, -Pose) is det.
 %

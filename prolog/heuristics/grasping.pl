@@ -8,11 +8,13 @@
             retract_points/5,           % +Entity, +Hand, -Out, -Carry, -Grasp
             withdraw_distance/2,        % +Out, -Distance
             drop_trajectory/6,          % +Entity, +Hand, +Point, -Approach, -Put, -Grasp
+            drop_reachable_from/4,      % +Object, +Hand, +Point, +Pose
             two_hand_drop/7,            % +Entity, +Point, -LeftApproach, -RightApproach, -Left, -Right, -Grasps
             retreat_position/4,         % +Hand, +Entity, -Position, -Grasp
             release_opening/2           % +Entity, -Opening
           ]).
 :- use_module(library(apply), [maplist/3]).
+:- use_module(library(lists), [member/2]).
 :- use_module('../designators', [designator_solution/2]).
 :- use_module('../geometry', [geometric_property/2]).
 :- use_module('../designators/entities', [entity_radius/2]).
@@ -321,18 +323,39 @@ depth_inside_furniture(XY, Depth) :-
 %   drop clearance above it, approached from the drop approach height above that, with
 %   the held grasp.
 
-drop_trajectory(Entity, Hand, [X, Y, Z], [HX, HY, ZA], [HX, HY, ZP], Grasp) :-
+drop_trajectory(Entity, Hand, Point, Approach, Put, Grasp) :-
     heuristics:entity_object(Entity, Object),
     held_grasp(Object, Hand, Grasp),
-    grip_height(Object, Grasp, GH),
-    grip_offset(Object, Ahead, Left, _),
     (   robot_base_pose([_, _, Heading]) -> true ; Heading = 0.0 ),
+    drop_points(Object, Point, Heading, Approach, Put).
+
+%   drop_points(+Object, +Point, +Heading, -Approach, -Put): the hand's points for
+%   putting Object down at Point, for a robot facing along Heading.
+drop_points(Object, [X, Y, Z], Heading, [HX, HY, ZA], [HX, HY, ZP]) :-
+    grip_height(Object, _, GH),
+    grip_offset(Object, Ahead, Left, _),
     HX is X - Ahead*cos(Heading) + Left*sin(Heading),
     HY is Y - Ahead*sin(Heading) - Left*cos(Heading),
     heuristics:robot_parameter(drop_approach, AH),
     heuristics:robot_parameter(drop_clearance, C),
     ZP is Z + GH + C,
     ZA is ZP + AH.
+
+%!  drop_reachable_from(+Object, +Hand, +Point, +Pose) is semidet.
+%
+%   The geometry oracle does not say that Hand, holding Object, cannot reach the points
+%   of putting it down at Point with the base at Pose (facing along its heading), with
+%   the grasp it holds Object with. True without an oracle.
+
+drop_reachable_from(Object, Hand, Point, [BX, BY, Heading]) :-
+    (   heuristics:grip_record(Object, _, Relative, _) -> true ; Relative = top ),
+    (   Relative = grasp(Type, _) -> true ; Type = Relative ),
+    atom(Type),
+    drop_points(Object, Point, Heading, Approach, Put),
+    forall(member(P, [Approach, Put]),
+           (   geometric_property(within_reach_from(Hand, [BX, BY, Heading], P, Type), Answer),
+               Answer \== false
+           )).
 
 %!  two_hand_drop(+Entity, +Point, -LeftApproach, -RightApproach, -Left, -Right,
 %!                -Grasps) is det.

@@ -60,7 +60,7 @@ plans:plan(arms_idle,
 plans:plan(robot_outside_door_range(Door, Target),
     plan{ level: basic_manipulation,
           inputs: [door-Door, target-Target],
-          heuristics: [articulation_working_pose(Door, Target, Pose)],
+          heuristics: [free_working_pose(Door, Target, Pose)],
           subgoals: achieve(robot_at_pose(Pose)),
           description: "Stand where the door can swing open without hitting the robot, with its handle in reach."
         }).
@@ -80,9 +80,36 @@ plans:plan(entity_gripped(Entity, Hand),
                           achieve(hand_gripping_with_end_vel(Hand, Velocity, EndVelocity)),
                           tell(belief_holding(Hand, Entity)) ]),
           recover: [grip_failure],
+          % the fingers closed on nothing, or on the wrong thing, deep in a shelf: open
+          % them and go back out the way the hand came in, where the arm's planner
+          % finds its way to the idle pose again
           recovery: [ recovery(grip_failure, 1,
-                               propagate(seq([tell(belief_released(Hand)), achieve(arms_idle)]))) ],
+                               propagate(seq([ tell(belief_released(Hand)),
+                                               achieve(hand_withdrawn(Hand, Approach, Entry, Grasp)),
+                                               achieve(arms_idle) ]))) ],
           description: "Grip the entity with one hand: reach in front of it on a collision-free trajectory, go in and to it in straight lines, and close the fingers on it."
+        }).
+
+plans:plan(hand_withdrawn(Hand, Approach, Entry, Grasp),
+    plan{ level: basic_manipulation,
+          inputs: [hand-Hand, approach-Approach, entry-Entry, grasp-Grasp],
+          subgoals: seq([ achieve(hand_released(Hand)),
+                          achieve(hand_at_pose_via(Hand, Entry, Grasp, [Approach])) ]),
+          recover: [location_unreachable],
+          % the straight way back is blocked: leave the way out to the arm's planner
+          recovery: [ recovery(location_unreachable, 1, return) ],
+          description: "Take an empty hand back out of the furniture in straight lines, through the approach point to the point in front of the entity it reached first."
+        }).
+
+plans:plan(hand_released(Hand),
+    plan{ level: basic_manipulation,
+          inputs: [hand-Hand],
+          subgoals: achieve(gripper_opened(Hand)),
+          recover: [grip_failure],
+          % fingers that cannot open wider, wedged against what they touch, are left as
+          % they are: the hand is taken back all the same
+          recovery: [ recovery(grip_failure, 1, return) ],
+          description: "Open the fingers of a hand that failed to grip, as far as they open."
         }).
 
 % entity_gripped, with both hands, for entities too large or heavy for one.

@@ -14,7 +14,7 @@ from typing import TYPE_CHECKING, Any
 import pybullet as p
 
 from .goals import GoalError
-from .navigation import angle_diff
+from .navigation import FOOTPRINT, angle_diff
 
 if TYPE_CHECKING:
     from .robot import Robot
@@ -22,6 +22,17 @@ if TYPE_CHECKING:
 ACCELERATION = 0.8
 ANGULAR_ACCELERATION = 2.0
 CHECK_EVERY = 6
+
+
+def _avoided(value: Any) -> tuple[tuple[float, float, float, float], ...]:
+    """The `avoid` parameter: footprints [x, y, half_x, half_y] of loose things (ValueError
+    if one is not four numbers)."""
+    rects = []
+    for rect in value or []:
+        if not isinstance(rect, (list, tuple)) or len(rect) != 4:
+            raise ValueError(f"'avoid' takes [x, y, half_x, half_y] rectangles, got {rect!r}")
+        rects.append(tuple(float(v) for v in rect))
+    return tuple(rects)
 
 
 def _profile(distance: float, limit: float, accel: float) -> float:
@@ -98,6 +109,7 @@ class BaseNavigate(BaseController):
         self.limit = float(params.get("max_vel", 0.5))
         self.end_vel = min(float(params.get("end_vel", 0.0)), self.limit)
         self.waypoints = [tuple(map(float, w[:2])) for w in params.get("waypoints", []) or []]
+        self.avoid = _avoided(params.get("avoid"))
         self.speed = 0.0
         self.omega = 0.0
         self.travelled = 0.0
@@ -107,11 +119,15 @@ class BaseNavigate(BaseController):
 
     def _plan(self, extra: set[int]) -> list[tuple[float, float]]:
         robot = self.robot
-        grid = robot.floor_grid(extra)
+        x, y, _ = robot.base_pose()
+        # a believed thing that the start or the goal stands on cannot be driven around
+        avoid = tuple(r for r in self.avoid
+                      if not any(abs(px - r[0]) < r[2] + FOOTPRINT and abs(py - r[1]) < r[3] + FOOTPRINT
+                                 for px, py in ((x, y), self.goal)))
+        grid = robot.floor_grid(extra, avoid)
         if not grid.free(*self.goal):
             raise GoalError("location_unreachable", reason="the goal pose is inside furniture or an obstacle",
                             x=self.goal[0], y=self.goal[1], clearance=round(grid.clearance_at(*self.goal), 3))
-        x, y, _ = robot.base_pose()
         path: list[tuple[float, float]] = [(x, y)]
         for target in [*self.waypoints, self.goal]:
             leg = grid.plan(path[-1], target)

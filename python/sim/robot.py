@@ -188,8 +188,10 @@ class Robot:
         sy = sy if arm == "left" else -sy
         return (x + math.cos(yaw) * sx - math.sin(yaw) * sy, y + math.sin(yaw) * sx + math.cos(yaw) * sy, sz)
 
-    def floor_grid(self, extra: set[int] = frozenset()) -> FloorGrid:  # type: ignore[assignment]
-        """The floor plan now: furniture at its current articulation, obstacles, extra bodies."""
+    def floor_grid(self, extra: set[int] = frozenset(),  # type: ignore[assignment]
+                   avoid: tuple[tuple[float, float, float, float], ...] = ()) -> FloorGrid:
+        """The floor plan now: furniture at its current articulation, obstacles, extra bodies,
+        and the rectangles [x, y, half_x, half_y] a goal asks to avoid."""
         boxes = [b for b in self.sim.builder.boxes if b.body in self.static_bodies or b.body in self.sim.obstacles]
         doors = frozenset((part.body, part.joint) for part in self.sim.kitchen.parts.values()
                           if part.kind == "revolute")
@@ -199,6 +201,8 @@ class Robot:
                 lo, hi = p.getAABB(body, physicsClientId=self.client)
                 centre = np.array([(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2])
                 rects.append((centre, np.diag([(hi[0] - lo[0]) / 2, (hi[1] - lo[1]) / 2])))
+        for x, y, hx, hy in avoid:
+            rects.append((np.array([x, y]), np.diag([hx, hy])))
         key = tuple(round(float(v), 4) for centre, axes in rects for v in (*centre, *axes.ravel()))
         if self._floor_grid is None or self._floor_grid[0] != key:
             # The clearance grid costs a pass over the floor a box; the floor plan changes

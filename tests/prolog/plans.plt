@@ -57,6 +57,19 @@ test(basic_goal_plan, true(X =:= 1.0)) :-
     goal_plan(robot_at_pose([1.0, 2.0, 0.0]), with_failure_handling(seq([perform(base_navigate, Params)]), _)),
     get_dict(x, Params, X).
 
+% A plate seen on the floor is driven around: its footprint goes to the drive as a
+% rectangle to avoid; a plate in a hand is not in the way.
+test(a_thing_on_the_floor_is_avoided_by_the_drive, [ cleanup(kb_reset),
+     true(Avoid-Held == [[2.5, 1.9, 0.12, 0.12]]-[]) ]) :-
+    kb_reset,
+    belief_percepts([_{type: plate, pose: [2.5, 1.9, 0.01, 0.0], properties: _{colour: red}, name: none}],
+                    1.0, [Plate]),
+    goal_plan(robot_at_pose([1.0, 2.0, 0.0]), with_failure_handling(seq([perform(base_navigate, Params)]), _)),
+    get_dict(avoid, Params, Avoid),
+    belief_holding(left, Plate),
+    goal_plan(robot_at_pose([1.0, 2.0, 0.0]), with_failure_handling(seq([perform(base_navigate, P2)]), _)),
+    get_dict(avoid, P2, Held).
+
 test(unknown_goal, throws(error(existence_error(plan, fly_to_the_moon), _))) :-
     goal_plan(fly_to_the_moon, _).
 

@@ -21,9 +21,14 @@ test(budget_spent_propagates, [true(D == propagate(seq([])))]) :-
     failure(grip_failure, F),
     recovery_decision(entity_picked_up(desig_1, right), F, 4, D).
 
-test(grip_plan_moves_the_arm_away_and_propagates, [true(Steps = [_, achieve(arms_idle)])]) :-
+% The hand goes back out the way it went in before the arm goes idle (the planner
+% found no way out of a low shelf from the grip), and fingers wedged in the shelf that
+% do not open do not stop it.
+test(grip_plan_withdraws_the_hand_and_propagates,
+     [nondet, true(Steps-R = [_, achieve(hand_withdrawn(left, _, _, _)), achieve(arms_idle)]-[recovery(grip_failure, 1, return)])]) :-
     failure(grip_failure, F),
-    recovery_decision(entity_gripped(desig_1, left), F, 1, propagate(seq(Steps))).
+    recovery_decision(entity_gripped(desig_1, left), F, 1, propagate(seq(Steps))),
+    plan_slot(hand_released, recovery, R).
 
 % One hand of a two-hand grip slipped: both let go before the arms go back, so that the
 % hand that did grip its handle holds nothing when the grippers are dried.

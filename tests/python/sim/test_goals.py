@@ -130,6 +130,23 @@ def test_navigate_end_velocity_and_waypoints(sim):
     assert math.dist(sim.robot.state().base[:2], (3.2, 2.3)) < 0.01 and not sim.robot.state().base_moving
 
 
+def test_navigate_drives_around_a_thing_to_avoid(sim):
+    assert run(sim, "base_navigate", {"x": 1.2, "y": 2.5}).status is GoalStatus.SUCCEEDED
+    plate = (2.0, 2.5, 0.12, 0.12)             # on the straight way to (2.8, 2.5)
+    h = sim.robot.start("base_navigate", {"x": 2.8, "y": 2.5, "avoid": [list(plate)]})
+    nearest = math.inf
+    while h.status is GoalStatus.RUNNING:
+        sim.step(6)
+        x, y, _ = sim.robot.state().base
+        nearest = min(nearest, math.hypot(max(abs(x - plate[0]) - plate[2], 0.0), max(abs(y - plate[1]) - plate[3], 0.0)))
+    assert h.status is GoalStatus.SUCCEEDED, h.failure
+    assert nearest > 0.26, nearest             # the base's radius: it never touched the plate
+    # a thing the goal stands on is not driven around (the base would never get there)
+    assert run(sim, "base_navigate", {"x": 2.0, "y": 2.5, "avoid": [list(plate)]}).status is GoalStatus.SUCCEEDED
+    with pytest.raises(ValueError, match="avoid"):
+        sim.robot.start("base_navigate", {"x": 2.0, "y": 2.5, "avoid": [[1.0, 2.0]]})
+
+
 def test_camera(sim):
     h = run(sim, "camera", {"pan": 0.5, "tilt": 0.4, "zoom": 2.0})
     assert h.status is GoalStatus.SUCCEEDED
