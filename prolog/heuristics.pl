@@ -574,16 +574,14 @@ location_properties(some(location, Props), Props) :- !.
 location_properties(Location, Props) :-
     designator_description(Location, some(location, Props)).
 
-%   location_litter(+Location, +Entity, -Thing, -Destination): each believed Thing that
-%   stands where Entity is to be put at Location, and where it goes instead: a dirty
-%   thing to the sink, a clean one to where things of its kind are kept.
-location_litter(Location, Entity, Thing, Destination) :-
+%   location_litter(+Location, +Entity, -Thing): each believed Thing that stands where
+%   Entity is to be put at Location.
+location_litter(Location, Entity, Thing) :-
     entity_object(Entity, Object),
     designator_extend(Location, [for(Object)], Extended),
     designator_description(Extended, some(location, Props)),
     location_obstructions(Props, _, Things),
-    member(Thing, Things),
-    litter_destination(Thing, Destination).
+    member(Thing, Things).
 
 %   parking_spot(+Location, +Entity, -Hand, -Spot): the entity is held with Hand, and
 %   Spot (a location designator) is a free spot for it on the surface Location is on,
@@ -596,14 +594,18 @@ parking_spot(Location, Entity, Hand, some(location, [on(Surface), for(Object)]))
     location_properties(Location, Props),
     memberchk(on(Surface), Props).
 
-litter_destination(Thing, Destination) :-
+%   litter_destination(+Thing, -Destination): where a thing taken off a spot goes, best
+%   first: a dirty thing to the sink, a clean one to where things of its kind are kept;
+%   else, where the hand cannot put it there, on the worktop.
+litter_destination(Thing, some(location, [in(Place)])) :-
     (   object_property(Thing, status, dirty)
-    ->  Destination = some(location, [in(sink)])
+    ->  Place = sink
     ;   object_type(Thing, Type),
-        storage_place(Type, Place)
-    ->  Destination = some(location, [in(Place)])
-    ;   Destination = some(location, [in(sink)])
+        storage_place(Type, Place0)
+    ->  Place = Place0
+    ;   Place = sink
     ).
+litter_destination(_Thing, some(location, [on(worktop)])).
 
 %!  location_free(+Point, +Entity) is semidet.
 %

@@ -197,9 +197,19 @@ plans:plan(entity_parked(Entity, Location),
 plans:plan(location_cleared(Location, Entity),
     plan{ level: higher_level,
           inputs: [location-Location, entity-Entity],
-          subgoals: for_each(location_litter(Location, Entity, Thing, Destination),
-                             achieve(entity_placed_at_location(some(entity, [name(Thing)]), Destination))),
+          subgoals: for_each(location_litter(Location, Entity, Thing),
+                             achieve(litter_removed(Thing))),
           description: "Take away what stands where an entity is to be put: a dirty thing to the sink, a clean one to its place."
+        }).
+
+% The hand that took the litter away does not stay holding it where the place it goes
+% to is out of reach: the next place is tried, the worktop last.
+plans:plan(litter_removed(Thing),
+    plan{ level: higher_level,
+          inputs: [thing-Thing],
+          subgoals: try_each(litter_destination(Thing, Destination),
+                             achieve(entity_placed_at_location(some(entity, [name(Thing)]), Destination))),
+          description: "Take a thing away from a spot it litters: a dirty one to the sink, a clean one to its place, or else to the worktop."
         }).
 
 plans:plan(entity_placed_at_location(Entity0, Location0),
@@ -263,7 +273,7 @@ plans:outcome_goal(deferred_containers_closed).
 plans:holds(entity_parked(Entity, _)) :-
     \+ heuristics:entity_in_hand(Entity, any).
 plans:holds(location_cleared(Location, Entity)) :-
-    \+ heuristics:location_litter(Location, Entity, _, _).
+    \+ heuristics:location_litter(Location, Entity, _).
 plans:holds(entity_transported(Entity, Location)) :-
     heuristics:entity_at_location(Entity, Location).
 plans:holds(entity_placed_at_location(Entity, Location)) :-

@@ -312,6 +312,16 @@ test(plate_parked_beside_a_littered_cover, true(Hand-D == right-true)) :-
     object_pose(Cup, [CX, CY, _, _]),
     (   Z =:= 0.74, sqrt((X - CX)**2 + (Y - CY)**2) > 0.15 -> D = true ; D = false ).
 
+% The dirty cup on a cover goes to the sink, or, where the hand cannot put it there, to
+% the worktop; the plan tries them in that order.
+test(litter_goes_to_the_sink_else_the_worktop, true(Ds-Kind == [[in(sink)], [on(worktop)]]-try_in_order)) :-
+    kitchen,
+    percept(cup, [2.5, 0.91, 0.79, 0.0], _{colour: yellow, status: dirty}, Litter),
+    belief_percepts([Litter], 2.0, [Cup]),
+    findall(D, heuristics:litter_destination(Cup, some(location, D)), Ds),
+    goal_plan(litter_removed(Cup), with_failure_handling(seq([Body]), _)),
+    functor(Body, Kind, _).
+
 % The pot goes into the sink under the tap's spout, as near as it fits, not at the
 % grid's middle 10 cm away (where the stream missed its opening).
 test(pot_under_the_spout, true(D < 0.05)) :-
