@@ -9,6 +9,7 @@
 :- use_module('../semantic_map', [person_seat/2]).
 :- use_module('../beliefs', [believed_instance/2, hand_holding/2, object_pose/2]).
 :- use_module('../designators/locations', [cover_location/3]).
+:- use_module('../ontology', [object_property/3]).
 
 /** <module> Heuristics of setting a table: the items of a cover and where they go
 
@@ -58,12 +59,15 @@ cover_designators(Person, Type, Strict, Lenient, Location) :-
 
 %!  cover_item_placed(+Person, +Type) is semidet.
 %
-%   A thing of Type is believed where it goes in Person's cover (and no hand holds it).
+%   A thing of Type is believed where it goes in Person's cover (and no hand holds it),
+%   and it is not dirty: a dirty cup left on the cover's spot is litter to clear, not
+%   the person's cup.
 
 cover_item_placed(Person, Type) :-
     person_seat(Person, Seat),
     believed_instance(Type, Object),
     \+ hand_holding(_, Object),
+    \+ object_property(Object, status, dirty),
     object_pose(Object, [X, Y, Z|_]),
     cover_location(Seat, Object, [CX, CY, CZ]),
     abs(Z - CZ) < 0.15,

@@ -312,6 +312,19 @@ test(plate_parked_beside_a_littered_cover, true(Hand-D == right-true)) :-
     object_pose(Cup, [CX, CY, _, _]),
     (   Z =:= 0.74, sqrt((X - CX)**2 + (Y - CY)**2) > 0.15 -> D = true ; D = false ).
 
+% A dirty cup standing on Alice's cup spot (litter) is not her cup: the cover's cup is
+% still to be placed; a clean cup there is.
+test(a_dirty_cup_on_the_spot_is_not_the_covers_cup, true(Dirty-Clean == false-true)) :-
+    kitchen,
+    locations:cover_location(seat_south, cup_1, [X, Y, Z]),
+    percept(cup, [X, Y, Z, 0.0], _{colour: yellow, status: dirty}, Litter),
+    belief_percepts([Litter], 2.0, _),
+    ( table_setting_heuristics:cover_item_placed(alice, cup) -> Dirty = true ; Dirty = false ),
+    kitchen,
+    percept(cup, [X, Y, Z, 0.0], _{colour: red, status: clean}, Cup),
+    belief_percepts([Cup], 2.0, _),
+    ( table_setting_heuristics:cover_item_placed(alice, cup) -> Clean = true ; Clean = false ).
+
 % The dirty cup on a cover goes to the sink, or, where the hand cannot put it there, to
 % the worktop; the plan tries them in that order.
 test(litter_goes_to_the_sink_else_the_worktop, true(Ds-Kind == [[in(sink)], [on(worktop)]]-try_in_order)) :-
