@@ -22,6 +22,7 @@ if TYPE_CHECKING:
 ACCELERATION = 0.8
 ANGULAR_ACCELERATION = 2.0
 CHECK_EVERY = 6
+ESCAPE_DISTANCE = 0.3   # m a drive may push a loose thing it touched at its start
 
 
 def _avoided(value: Any) -> tuple[tuple[float, float, float, float], ...]:
@@ -47,19 +48,27 @@ class BaseController:
         self.robot = robot
         self.steps = 0
 
-    def blocked_by(self) -> tuple[int | None, bool]:
+    def blocked_by(self, ignore: frozenset[int] = frozenset()) -> tuple[int | None, bool]:
         """A body the robot runs into: (body, hit by an arm rather than the base).
 
-        Anything but the floor and what the hands hold counts: an arm sweeping into a
-        cup stops the base as surely as one sweeping into a cupboard.
+        Anything but the floor, what the hands hold and the bodies in `ignore` counts: an
+        arm sweeping into a cup stops the base as surely as one sweeping into a cupboard.
         """
         robot = self.robot
         for c in p.getContactPoints(bodyA=robot.model.body, physicsClientId=robot.client):
             body, link, depth = c[2], c[3], c[8]
-            if body in (robot.model.body, robot.floor) or body in robot.hands_held() or depth > -0.004:
+            if body in (robot.model.body, robot.floor) or body in robot.hands_held() or body in ignore \
+                    or depth > -0.004:
                 continue
             return body, link != -1
         return None, False
+
+    def loose_bodies_touched(self) -> frozenset[int]:
+        """The loose things (not furniture, not obstacles) the robot touches now."""
+        robot = self.robot
+        return frozenset(c[2] for c in p.getContactPoints(bodyA=robot.model.body, physicsClientId=robot.client)
+                         if c[2] not in (robot.model.body, robot.floor) and c[2] not in robot.static_bodies
+                         and c[2] not in robot.sim.obstacles)
 
 
 class BaseTurn(BaseController):
@@ -115,6 +124,9 @@ class BaseNavigate(BaseController):
         self.travelled = 0.0
         self.replanned = False
         self.finished = False
+        # A loose thing the base already touches (a cup fallen against it) does not stop
+        # it driving away: for its first ESCAPE_DISTANCE it may push that thing aside.
+        self.touched_at_start = self.loose_bodies_touched()
         self.path = self._plan(set())
 
     def _plan(self, extra: set[int]) -> list[tuple[float, float]]:
@@ -189,7 +201,7 @@ class BaseNavigate(BaseController):
         return False
 
     def _check_contacts(self, x: float, y: float, yaw: float) -> None:
-        body, arm_contact = self.blocked_by()
+        body, arm_contact = self.blocked_by(self.touched_at_start if self.travelled < ESCAPE_DISTANCE else frozenset())
         if body is None:
             return
         robot = self.robot

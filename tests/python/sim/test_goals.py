@@ -147,6 +147,17 @@ def test_navigate_drives_around_a_thing_to_avoid(sim):
         sim.robot.start("base_navigate", {"x": 2.0, "y": 2.5, "avoid": [[1.0, 2.0]]})
 
 
+def test_a_drive_pushes_away_from_a_cup_it_touches_at_its_start(sim):
+    assert run(sim, "base_navigate", {"x": 1.5, "y": 2.0, "yaw": 0.0}).status is GoalStatus.SUCCEEDED
+    sim.add_object("cup_fallen", "cup", (1.5 + 0.28, 2.0, 0.0), 0.0, "red")   # pressed against the base
+    sim.step(1)
+    h = run(sim, "base_navigate", {"x": 1.2, "y": 2.0})
+    assert h.status is GoalStatus.SUCCEEDED, h.failure
+    # driving back into it is running into it
+    h = run(sim, "base_navigate", {"x": 2.2, "y": 2.0})
+    assert h.failure is not None and h.failure.kind == "navigation_blocked"
+
+
 def test_camera(sim):
     h = run(sim, "camera", {"pan": 0.5, "tilt": 0.4, "zoom": 2.0})
     assert h.status is GoalStatus.SUCCEEDED
