@@ -7,6 +7,7 @@
             two_hand_lift/4,            % +Entity, -Left, -Right, -Grasps
             retract_points/5,           % +Entity, +Hand, -Out, -Carry, -Grasp
             withdraw_distance/2,        % +Out, -Distance
+            raised_point/3,             % +Hand, +Rise, -Point
             drop_trajectory/6,          % +Entity, +Hand, +Point, -Approach, -Put, -Grasp
             drop_reachable_from/4,      % +Object, +Hand, +Point, +Pose
             two_hand_drop/7,            % +Entity, +Point, -LeftApproach, -RightApproach, -Left, -Right, -Grasps
@@ -290,6 +291,17 @@ retract_points(Entity, Hand, Out, [CX, CY, CZ], Grasp) :-
     CX is BX + Forward*cos(BYaw) - Side*sin(BYaw),
     CY is BY + Forward*sin(BYaw) + Side*cos(BYaw),
     CZ = 0.95.
+
+%!  raised_point(+Hand, +Rise, -Point) is det.
+%
+%   The point Rise metres straight above where Hand is now: a hand stopped low over
+%   the furniture is first drawn up from it.
+%
+%   @throws plan_failure(hand_unavailable, Context) if the hand's position is unknown.
+
+raised_point(Hand, Rise, [X, Y, Z]) :-
+    heuristics:hand_position(Hand, [X, Y, Z0]),
+    Z is Z0 + Rise.
 
 %!  withdraw_distance(+Out, -Distance) is det.
 %

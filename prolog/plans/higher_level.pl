@@ -146,8 +146,32 @@ plans:plan(entity_put_down(Entity, Location, Hand),
                       % the arm does not reach the spot from where the robot stands: the
                       % plan that carries the entity chooses again, and not this pose
                       recovery(location_unreachable, 1,
-                               propagate(seq([tell(standing_pose_rejected(Pose))]))) ],
+                               propagate(seq([ tell(standing_pose_rejected(Pose)),
+                                               achieve(entity_carried(Entity, Hand)) ]))) ],
           description: "Put the held entity down at a free spot of the location."
+        }).
+
+% A put-down that stopped half way leaves the arm stretched out over the furniture,
+% or down in the sink: it is drawn straight up, then goes back to the carry pose
+% before the base drives again.
+plans:plan(entity_carried(Entity, Hand),
+    plan{ level: higher_level,
+          inputs: [entity-Entity, hand-Hand],
+          heuristics: [ one_hand(Hand), retract_points(Entity, Hand, _Out, Carry, Grasp),
+                        raised_point(Hand, 0.15, Up) ],
+          subgoals: monitor(not(touching(Hand)), entity_lost,
+                            seq([ achieve(hand_at_pose_via(Hand, Up, Grasp, [])),
+                                  achieve(hand_at_pose(Hand, Carry, Grasp)) ])),
+          recover: [location_unreachable],
+          recovery: [ recovery(location_unreachable, 1, return) ],
+          description: "Take the held entity back to the carry pose beside the robot, on a planned path."
+        }).
+
+plans:plan(entity_carried(_Entity, both),
+    plan{ level: higher_level,
+          inputs: [entity-_, hand-both],
+          subgoals: seq([]),
+          description: "An entity held with both hands stays where the hands hold it."
         }).
 
 % The carrying plan knows both ends, so it chooses the hand from the start and the
