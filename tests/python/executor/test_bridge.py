@@ -36,7 +36,8 @@ def test_a_plan_crosses_as_a_dict(kb):
     plan = kb.once("executive:executive_plan(G, P)", {"G": "robot_at_pose([1.0, 2.0, 0.5])"})["P"]
     assert plan["op"] == "with_failure_handling"
     perform = plan["body"]["children"][0]
-    assert perform == {"op": "perform", "goal": "base_navigate", "params": {"x": 1.0, "y": 2.0, "yaw": 0.5}}
+    assert perform == {"op": "perform", "goal": "base_navigate",
+                       "params": {"x": 1.0, "y": 2.0, "yaw": 0.5, "avoid": []}}   # nothing on the floor
 
 
 def test_user_queries_cross_as_json_values(kb):
