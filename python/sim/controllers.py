@@ -194,6 +194,14 @@ class ArmsGoal:
         return {arm: goal.result() for arm, goal in self.goals.items()}
 
 
+def held_pair(common: set[tuple[int, int]], furniture: set[int]) -> tuple[int, int]:
+    """Of the (body, link) pairs both fingers touch, the one the hand holds: a loose thing
+    rather than the furniture it lies in (a fork on a drawer's bottom, where the finger
+    tips touch the bottom too), else the first."""
+    loose = sorted(pair for pair in common if pair[0] not in furniture)
+    return loose[0] if loose else sorted(common)[0]
+
+
 class GripperGoal:
     """Move the fingers to an opening; end there or when they stall on contact."""
 
@@ -246,7 +254,7 @@ class GripperGoal:
                     common = touched[0] & touched[1]
                     if not common:
                         raise GoalError("grip_failure", reason="the fingers touch different things")
-                    body, link = sorted(common)[0]
+                    body, link = held_pair(common, robot.static_bodies)
                     self.holding = robot.grasp(self.hand, body, link)
                     return True
             else:

@@ -29,6 +29,7 @@ if TYPE_CHECKING:
     from .sim import Sim
 
 ZOOM_LIMITS = (1.0, 4.0)
+HANDLE_REACH = 0.1     # m from the middle of a handle bar within which a grip holds it
 
 
 def _channels(name: str, params: dict[str, Any]) -> list[str]:
@@ -221,9 +222,17 @@ class Robot:
         name = self.sim.body_name(body)
         if self.hands.wet[hand]:
             raise GoalError("grip_failure", reason="the object slips out of the wet gripper", hand=hand, wet=True)
-        articulated = any(part.body == body for part in self.sim.kitchen.parts.values())
+        part = next((part for part in self.sim.kitchen.parts.values() if part.body == body), None)
+        articulated = part is not None
         if body in self.static_bodies and not articulated:
             raise GoalError("grip_failure", reason="cannot hold fixed furniture", body=name)
+        if part is not None:
+            # a door or drawer is held by its handle bar; fingers closed on its shelf or
+            # bottom (reaching past a fork that was not there) hold nothing
+            grip = self.model.grasp_pose(hand).position
+            if math.dist(grip, self.sim.handle_position(part.name)) > HANDLE_REACH:
+                raise GoalError("grip_failure", reason="the fingers closed on furniture, not on its handle",
+                                hand=hand, body=name)
         self.hands.hold(hand, body, link, articulated, self.sim.time)
         for hook in self.grasp_hooks:
             hook(hand, body)

@@ -9,6 +9,8 @@ import pytest
 from conftest import run
 from sim import GoalStatus, Sim
 from sim.bodies import box
+from sim.controllers import held_pair
+from sim.goals import GoalError
 
 CUP_AT = (2.62, 3.6, 0.922)
 
@@ -54,6 +56,8 @@ def test_grasp_miss_reports_touch(sim):
 
 
 def test_cup_lifted_off_worktop_stays_in_hand(sim):
+    # stand in front of the cup whichever tests ran before in this worker
+    assert run(sim, "base_navigate", {"x": 2.6, "y": 2.95, "yaw": math.pi / 2}).status is GoalStatus.SUCCEEDED
     z = CUP_AT[2] + 0.05
     assert run(sim, "gripper", {"hand": "right", "position": 0.11, "velocity": 0.1}).status is GoalStatus.SUCCEEDED
     h = run(sim, "arm_pose", {"arm": "right", "position": [2.62, 3.48, z], "grasp": "side"})
@@ -156,6 +160,19 @@ def test_a_drive_pushes_away_from_a_cup_it_touches_at_its_start(sim):
     # driving back into it is running into it
     h = run(sim, "base_navigate", {"x": 2.2, "y": 2.0})
     assert h.failure is not None and h.failure.kind == "navigation_blocked"
+
+
+def test_the_hand_holds_the_loose_thing_not_the_drawer_it_lies_in():
+    drawer, fork = 7, 31
+    assert held_pair({(drawer, 2), (fork, -1)}, furniture={drawer}) == (fork, -1)
+    assert held_pair({(drawer, 2)}, furniture={drawer}) == (drawer, 2)          # a handle
+
+
+def test_a_drawer_is_held_by_its_handle_only(sim):
+    drawer = sim.kitchen.parts["drawer"]        # the hand is nowhere near its handle
+    with pytest.raises(GoalError, match="not on its handle"):
+        sim.robot.grasp("left", drawer.body, drawer.joint)
+    assert "left" not in sim.robot.hands.grasps
 
 
 def test_camera(sim):

@@ -190,6 +190,7 @@ def test_fork_from_drawer_to_table(sim):
     ok(run(sim, "arm_pose", top("right", [fork[0], fork[1], fork[2] + 0.12])))
     ok(run(sim, "arm_pose", top("right", fork, planned=False)))
     assert gripper(sim, "right", 0.0, 0.05)["holding"]
+    assert sim.robot.hands.held_body("right") == sim.object_named("fork_1").body    # not the drawer
     ok(run(sim, "arm_pose", top("right", [fork[0], fork[1], fork[2] + 0.15], planned=False)))
     # push the drawer shut with the left fingertips (closed to 1 cm) on the front panel at x 1.78
     push_x, front = 1.78, 3.357
