@@ -164,7 +164,7 @@ plans:plan(entity_carried(Entity, Hand),
                                   achieve(hand_at_pose(Hand, Carry, Grasp)) ])),
           recover: [location_unreachable],
           recovery: [ recovery(location_unreachable, 1, return) ],
-          description: "Take the held entity back to the carry pose beside the robot, on a planned path."
+          description: "Draw the held entity straight up, then take it to the carry pose beside the robot on a planned path."
         }).
 
 plans:plan(entity_carried(_Entity, both),
