@@ -360,8 +360,8 @@ drop_points(Object, [X, Y, Z], Heading, [HX, HY, ZA], [HX, HY, ZP]) :-
 %   the grasp it holds Object with. True without an oracle.
 
 drop_reachable_from(Object, Hand, Point, [BX, BY, Heading]) :-
-    (   heuristics:grip_record(Object, _, Relative, _) -> true ; Relative = top ),
-    (   Relative = grasp(Type, _) -> true ; Type = Relative ),
+    held_grasp(Object, Hand, Grasp),
+    heuristics:grasp_parts(Grasp, Type, _),
     atom(Type),
     drop_points(Object, Point, Heading, Approach, Put),
     forall(member(P, [Approach, Put]),
