@@ -50,6 +50,7 @@ designator_memo/2, grip_record/4, closing_deferred/1 and standing_pose_rejected/
 %   Dimensions of the robot that the heuristics plan with (python/sim/b21_model.py).
 
 robot_parameter(base_radius, 0.26).
+robot_parameter(floor_clearance, 0.32).      % base centre to a thing on the floor: the base planner's footprint, m
 robot_parameter(shoulder_lateral, 0.22).
 robot_parameter(stand_off, 0.43).            % base centre to a furniture front, m
 robot_parameter(table_stand_off, 0.33).      % base centre to a table edge, m
@@ -319,8 +320,7 @@ carry_hand(Entity, Location, Hand) :-
 
 hand_travel_cost(Entity, Location, Hand, Cost) :-
     catch(( reachable_grip_standing_pose(Entity, Hand, [X1, Y1, _], Shift),
-            location_point(Location, Entity, Point),
-            put_down_standing_pose(Point, Hand, [X2, Y2, _]) ), plan_failure(_, _), fail),
+            put_down_place(Location, Entity, Hand, _, [X2, Y2, _]) ), plan_failure(_, _), fail),
     robot_parameter(shifted_pose_cost, K),
     hypot(X1 - X2, Y1 - Y2, Travel),
     Cost is Travel + K*Shift.
@@ -366,7 +366,7 @@ reachable_grip_standing_pose(Entity, Hand, Pose, Shift) :-
     robot_parameter(nearer_step, Step),
     member(Nearer, [0.0, Step]),
     standing_pose_for_point([X, Y], Hand, Nearer, Pose0, Shift0),
-    member(Along, [0.0, 0.12, -0.12, 0.24, -0.24]),
+    member(Along, [0.0, 0.12, -0.12, 0.24, -0.24, 0.36, -0.36, 0.48, -0.48]),
     (   closed_container(Entity, _) -> Scene = opened ; Scene = now ),
     along_face(Pose0, Along, Scene, Pose),
     Shift is Shift0 + abs(Along),
@@ -374,15 +374,16 @@ reachable_grip_standing_pose(Entity, Hand, Pose, Shift) :-
     clear_of_closed_container_door(Entity, Pose),
     grip_reachable_from(Entity, Hand, Pose), !.
 
-%   along_face(+Pose0, +Along, +Scene, -Pose): Pose0 moved Along metres to its left (a
-%   free floor for the base where it moved at all). With Scene `opened` the container
-%   is closed now and will be opened before the grip: the floor in front of it is not
-%   asked about as it is now (the closed door's handle takes floor that the opened door
-%   leaves free); clear_of_closed_container_door/2 checks the door as it will stand.
-along_face(Pose, 0.0, _, Pose) :- !.
+%   along_face(+Pose0, +Along, +Scene, -Pose): Pose0 moved Along metres to its left, on
+%   a free floor for the base (Pose0 itself may be one that free_standing_pose/4 found
+%   no free pose near). With Scene `opened` the container is closed now and will be
+%   opened before the grip: the floor in front of it is not asked about as it is now
+%   (the closed door's handle takes floor that the opened door leaves free);
+%   clear_of_closed_container_door/2 checks the door as it will stand.
 along_face([X0, Y0, Yaw], Along, Scene, [X, Y, Yaw]) :-
     X is X0 - sin(Yaw)*Along,
     Y is Y0 + cos(Yaw)*Along,
+    floor_free(X, Y),
     (   Scene == opened
     ->  true
     ;   geometric_property(base_pose_free(X, Y), Free),
@@ -411,19 +412,45 @@ grip_standing_pose(Entity, Hand, Pose) :-
         standing_pose_for_point([X, Y], Hand, Pose)
     ).
 
+%   put_down_place(+Location, +Entity, +Hand, -Point, -Pose): where at Location to put
+%   down what Hand holds, and where to stand for it: the location's first spot (in the
+%   designator's order) from whose standing pose the base fits, the arm has not failed
+%   before and the oracle does not rule out the drop; the first spot and its usual pose
+%   when no spot among the first few has such a pose (an open drawer in front of the
+%   whole counter).  Throws location_occupied where the location has no free spot.
+put_down_place(Location, Entity, Hand, Point, Pose) :-
+    location_point(Location, Entity, First),
+    entity_object(Entity, Object),
+    designator_extend(Location, [for(Object)], Extended),
+    (   (   P = First
+        ;   catch(limit(8, designator_solution(Extended, P)), plan_failure(_, _), fail),
+            P \== First
+        ),
+        put_down_standing_pose(P, Hand, Pose0, true)
+    ->  Point = P, Pose = Pose0
+    ;   Point = First,
+        put_down_standing_pose(First, Hand, Pose)
+    ).
+
 %   put_down_standing_pose(+Point, +Hand, -Pose): where to stand to put down at Point
 %   what Hand holds: the usual stand-off from the furniture, or a step nearer where the
 %   geometry oracle says the hand does not reach the point from there (a spot deep in
 %   the sink, put down with a side grasp).
-put_down_standing_pose([X, Y, Z], Hand, Pose) :-
+put_down_standing_pose(Point, Hand, Pose) :-
+    put_down_standing_pose(Point, Hand, Pose, _).
+
+%   put_down_standing_pose(+Point, +Hand, -Pose, -Free): as put_down_standing_pose/3;
+%   Free is true where the pose is one the base fits in and the arm has not failed from
+%   (see free_standing_pose/4), false where every pose tried was blocked or rejected.
+put_down_standing_pose([X, Y, Z], Hand, Pose, Free) :-
     (   hand_holding(Hand, Object),
         Hand \== both,
         robot_parameter(nearer_step, Step),
         member(Nearer, [0.0, Step]),
-        standing_pose_for_point([X, Y], Hand, Nearer, Pose0, _),
+        standing_pose_for_point([X, Y], Hand, Nearer, Pose0, _, true),
         drop_reachable_from(Object, Hand, [X, Y, Z], Pose0)
-    ->  Pose = Pose0
-    ;   standing_pose_for_point([X, Y], Hand, Pose)
+    ->  Pose = Pose0, Free = true
+    ;   standing_pose_for_point([X, Y], Hand, 0.0, Pose, _, Free)
     ).
 
 %   standing_pose_for_point(+Point, +Hand, +Nearer, -Pose, -Shift): the furniture whose
@@ -433,7 +460,12 @@ put_down_standing_pose([X, Y, Z], Hand, Pose) :-
 standing_pose_for_point(Point, Hand, Pose) :-
     standing_pose_for_point(Point, Hand, 0.0, Pose, _).
 
-standing_pose_for_point([X, Y], Hand, Nearer, [SX, SY, SYaw], Shift) :-
+standing_pose_for_point(Point, Hand, Nearer, Pose, Shift) :-
+    standing_pose_for_point(Point, Hand, Nearer, Pose, Shift, _).
+
+%   standing_pose_for_point(+Point, +Hand, +Nearer, -Pose, -Shift, -Free): as /5, and
+%   whether Pose is free (see free_standing_pose/4).
+standing_pose_for_point([X, Y], Hand, Nearer, [SX, SY, SYaw], Shift, Free) :-
     (   furniture_at_point([X, Y], Furniture)
     ->  working_side(Furniture, [X, Y], Normal, FaceDistance)
     ;   throw_failure(location_unreachable, _{point: [X, Y]})
@@ -452,22 +484,25 @@ standing_pose_for_point([X, Y], Hand, Nearer, [SX, SY, SYaw], Shift) :-
     shoulder_shift(Hand, SYaw, DX, DY),
     SX0 is BX - DX,
     SY0 is BY - DY,
-    free_standing_pose([SX0, SY0, SYaw], [NX, NY], [SX, SY]),
+    free_standing_pose([SX0, SY0, SYaw], [NX, NY], [SX, SY], Free),
     hypot(SX - SX0, SY - SY0, Shift).
 
-%   free_standing_pose(+Pose, +Normal, -XY): Pose, or the nearest of a few poses beside
-%   it along the face or a little further back, whose footprint the geometry oracle
-%   does not report blocked (by an obstacle in the way) and from which the arm has not
-%   failed to reach before (standing_pose_rejected/2); Pose itself when all are.
-free_standing_pose([X, Y, _], [NX, NY], [FX, FY]) :-
+%   free_standing_pose(+Pose, +Normal, -XY, -Free): Pose, or the nearest of a few poses
+%   beside it along the face or a little further back, whose footprint holds no thing
+%   believed on the floor (floor_free/2), that the geometry oracle does not report
+%   blocked (by an obstacle in the way) and from which the arm has not failed to reach
+%   before (standing_pose_rejected/2), with Free true; Pose
+%   itself, with Free false, when all are blocked or rejected.
+free_standing_pose([X, Y, _], [NX, NY], [FX, FY], Free) :-
     (   member(Along-Back, [0.0-0.0, 0.15-0.0, -0.15-0.0, 0.0-0.1, 0.3-0.0, -0.3-0.0]),
         FX is X - NY*Along + NX*Back,
         FY is Y + NX*Along + NY*Back,
         \+ rejected_near(FX, FY),
+        floor_free(FX, FY),
         geometric_property(base_pose_free(FX, FY), Answer),
         Answer \== false
-    ->  true
-    ;   FX = X, FY = Y
+    ->  Free = true
+    ;   FX = X, FY = Y, Free = false
     ).
 
 %   standing_pose_rejected(?X, ?Y): the arm failed to reach what it was to put down

@@ -32,10 +32,11 @@ def run_plunit(swipl: str) -> tuple[int, int]:
 def workers(extra: list[str]) -> list[str]:
     """pytest-xdist's worker count: one per core, at most four (each runs its own
     SWI-Prolog and PyBullet; the activity tests are long and independent), unless the
-    caller chose (-n, -p no:xdist)."""
+    caller chose (-n, -p no:xdist). Idle workers take tests queued for busy ones
+    (worksteal), so that one long activity test does not hold back the tests after it."""
     if any(a == "-n" or a.startswith(("-n", "--numprocesses")) or "xdist" in a for a in extra):
         return []
-    return ["-n", str(max(1, min(4, os.cpu_count() or 1)))]
+    return ["-n", str(max(1, min(4, os.cpu_count() or 1))), "--dist", "worksteal"]
 
 
 def run_pytest(extra: list[str]) -> tuple[int, int]:

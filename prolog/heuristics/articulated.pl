@@ -98,18 +98,35 @@ perception_deadline(Time) :-
 
 %!  handle_grip(+Part, +Hand, -Approach, -Handle, -Grasp) is det.
 %
-%   The handle where the part is believed to be now, and a point 12 cm in front of it
-%   along the closed front's normal; the hand keeps the yaw of a grasp of the closed
-%   front.
+%   The handle where the part is believed to be now, and a point 12 cm before it along
+%   the hand's approach (handle_yaw/3).
 
 handle_grip(Part, _Hand, [AX, AY, HZ], [HX, HY, HZ], grasp(side, Yaw)) :-
     articulation_opening(Part, Opening),
     handle_position(Part, Opening, [HX, HY, HZ]),
-    handle_normal(Part, 0.0, [NX, NY]),
+    handle_yaw(Part, Opening, Yaw),
     heuristics:robot_parameter(handle_approach, A),
-    AX is HX + NX*A,
-    AY is HY + NY*A,
-    Yaw is atan2(-NY, -NX).
+    AX is HX - cos(Yaw)*A,
+    AY is HY - sin(Yaw)*A.
+
+%!  handle_yaw(+Part, +Opening, -Yaw) is det.
+%
+%   The yaw of the hand that takes the handle: that of a grasp of the closed front, up
+%   to a door opened at a right angle, where the hand comes along the door's face and
+%   closes across it, one finger between the bar and the door; for a door opened wider,
+%   turned on with the door by as much, so that the door's face does not swing into
+%   the path of that finger.
+
+handle_yaw(Part, Opening, Yaw) :-
+    handle_normal(Part, 0.0, [NX, NY]),
+    Yaw0 is atan2(-NY, -NX),
+    (   door(Part), Opening > pi/2
+    ->  handle_normal(Part, Opening, [MX, MY]),
+        Turn0 is atan2(-MY, -MX) - Yaw0,
+        Turn is atan2(sin(Turn0), cos(Turn0)),
+        Yaw is Yaw0 + sign(Turn)*(abs(Turn) - pi/2)
+    ;   Yaw = Yaw0
+    ).
 
 %!  handle_pregrasp_opening(+Part, -Opening) is det.
 %

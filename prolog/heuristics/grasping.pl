@@ -263,7 +263,8 @@ two_hand_lift(Entity, [LX, LY, LZ], [RX, RY, RZ], Grasps) :-
 %!  retract_points(+Entity, +Hand, -Out, -Carry, -Grasp) is det.
 %
 %   Withdrawing a lifted entity: straight back along the approach until the entity is
-%   out of the furniture it was taken from, then to the carry pose beside the robot,
+%   out of the furniture it was taken from (Out is where the hand is when its far edge
+%   is out already), then to the carry pose beside the robot,
 %   which keeps it upright while the base drives: the entity's centre 0.25 m to the
 %   arm's side and 0.3 m in front of the base, or nearer for a wide thing, so that it
 %   ends 0.34 m in front and clears what the robot stands at; the hand at 0.95 m.
@@ -278,13 +279,20 @@ retract_points(Entity, Hand, Out, [CX, CY, CZ], Grasp) :-
     depth_inside_furniture([X, Y], Depth),
     grip_offset(Object, Ahead0, Left, _),
     Ahead is max(0.0, Ahead0),
-    Back is Depth + Ahead + 0.13,
+    entity_radius(Object, Radius),
+    Far is Ahead + Radius,                  % the entity's far edge, ahead of the hand
+    FX is X + Far*cos(Yaw),
+    FY is Y + Far*sin(Yaw),
+    depth_inside_furniture([FX, FY], FarDepth),
+    (   FarDepth > 0.0
+    ->  Back is Depth + Ahead + 0.13
+    ;   Back = 0.0                          % out already (the base backed off with it)
+    ),
     OX is X - Back*cos(Yaw),
     OY is Y - Back*sin(Yaw),
     Out = [OX, OY, Z],
     robot_base_pose([BX, BY, BYaw]),
     (   Hand == left -> Side0 = 0.25 ; Side0 = -0.25 ),
-    entity_radius(Object, Radius),
     Centre is min(0.3, 0.34 - Radius),
     Forward is max(0.1, Centre - Ahead),
     Side is Side0 - Left,

@@ -158,24 +158,34 @@ plans:plan(entity_lifted(Entity, both),
 plans:plan(entity_retracted(Entity, Hand),
     plan{ level: basic_manipulation,
           inputs: [entity-Entity, hand-Hand],
-          heuristics: [one_hand(Hand), retract_points(Entity, Hand, Out, Carry, Grasp)],
+          heuristics: [one_hand(Hand)],
           subgoals: monitor(not(touching(Hand)), entity_lost,
-                            seq([ achieve(hand_at_pose_via(Hand, Out, Grasp, [])),
-                                  achieve(hand_at_pose(Hand, Carry, Grasp)) ])),
+                            achieve(entity_withdrawn_straight(Entity, Hand))),
           recover: [location_unreachable],
           % The straight way back is out of reach: withdraw on a planned path; where the
           % arm cannot draw the entity back so near the body, back the base off with it.
+          % Each retry plans the straight withdrawal anew from where the hand is then.
           recovery: [ recovery(location_unreachable, 1,
                                retry(seq([achieve(entity_withdrawn_planned(Entity, Hand))]))),
                       recovery(location_unreachable, 2,
-                               retry(seq([achieve(entity_withdrawn_by_base(Entity, Hand, Out))]))) ],
+                               retry(seq([achieve(entity_withdrawn_by_base(Entity, Hand))]))) ],
           description: "Withdraw the lifted entity out of the furniture and hold it in the carry pose."
         }).
 
-plans:plan(entity_withdrawn_by_base(Entity, Hand, Out),
+plans:plan(entity_withdrawn_straight(Entity, Hand),
     plan{ level: basic_manipulation,
-          inputs: [entity-Entity, hand-Hand, location-Out],
-          heuristics: [one_hand(Hand), withdraw_distance(Out, Distance)],
+          inputs: [entity-Entity, hand-Hand],
+          heuristics: [one_hand(Hand), retract_points(Entity, Hand, Out, Carry, Grasp)],
+          subgoals: seq([ achieve(hand_at_pose_via(Hand, Out, Grasp, [])),
+                          achieve(hand_at_pose(Hand, Carry, Grasp)) ]),
+          description: "Draw the held entity straight back until it is out of the furniture (not at all where it already is), then take it to the carry pose on a planned path."
+        }).
+
+plans:plan(entity_withdrawn_by_base(Entity, Hand),
+    plan{ level: basic_manipulation,
+          inputs: [entity-Entity, hand-Hand],
+          heuristics: [ one_hand(Hand), retract_points(Entity, Hand, Out, _Carry, _Grasp),
+                        withdraw_distance(Out, Distance) ],
           subgoals: monitor(not(touching(Hand)), entity_lost,
                             achieve(robot_backed_off(Distance))),
           description: "Back the base off with the held entity, the arm held still, until the point the hand withdraws to is far enough in front of the base for the arm to reach."
@@ -247,9 +257,27 @@ plans:plan(entity_unhanded(Entity, both),
 plans:plan(articulation_at_pos(Part, Position),
     plan{ level: basic_manipulation,
           inputs: [part-Part, position-Position],
-          heuristics: [ door(Part),
-                        articulation_hand(Part, Hand),
-                        handle_grip(Part, Hand, Approach, Handle, Grasp),
+          heuristics: [door(Part), articulation_hand(Part, Hand)],
+          subgoals: achieve(door_turned_by_handle(Part, Position, Hand)),
+          recover: [container_stuck, grip_failure],
+          % A stuck door: let go, take the arm back, and pull again; a handle the
+          % fingers did not close on: the arm back, and the handle taken again. Either
+          % way the door is looked at first (the hand may have pushed it), and the
+          % handle is taken where it is seen now.
+          recovery: [ recovery(container_stuck, 2,
+                               retry(seq([ achieve(hand_not_gripping_with_end_vel(Hand, 0.05)),
+                                           achieve(arm_at_idle_pose(Hand)),
+                                           achieve(part_observed(Part, believed)) ]))),
+                      recovery(grip_failure, 2,
+                               retry(seq([ achieve(arm_at_idle_pose(Hand)),
+                                           achieve(part_observed(Part, believed)) ]))) ],
+          description: "Turn a door about its hinge by its handle."
+        }).
+
+plans:plan(door_turned_by_handle(Part, Position, Hand),
+    plan{ level: basic_manipulation,
+          inputs: [part-Part, position-Position, hand-Hand],
+          heuristics: [ handle_grip(Part, Hand, Approach, Handle, Grasp),
                         handle_pregrasp_opening(Part, Opening),
                         opening_velocity(Hand, FingerVelocity),
                         articulation_path(Part, Position, Via, End),
@@ -264,13 +292,7 @@ plans:plan(articulation_at_pos(Part, Position),
                           achieve(hand_at_pose_via(Hand, Retreat, Grasp, [])),
                           achieve(arm_at_idle_pose(Hand)),
                           achieve(part_observed(Part, Position)) ]),
-          recover: [container_stuck, grip_failure],
-          % A stuck door or drawer: let go, take the arm back, and pull again.
-          recovery: [ recovery(container_stuck, 2,
-                               retry(seq([ achieve(hand_not_gripping_with_end_vel(Hand, 0.05)),
-                                           achieve(arm_at_idle_pose(Hand)) ]))),
-                      recovery(grip_failure, 2, retry(seq([achieve(arm_at_idle_pose(Hand))]))) ],
-          description: "Turn a door about its hinge by its handle."
+          description: "Take the door's handle where the door is believed to be now, move it along the hinge's arc to Position, let go, and look at the door."
         }).
 
 % Drawers: grip the handle and drive the base back to pull it out (the arm cannot pull

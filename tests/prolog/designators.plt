@@ -312,6 +312,73 @@ test(plate_parked_beside_a_littered_cover, true(Hand-D == right-true)) :-
     object_pose(Cup, [CX, CY, _, _]),
     (   Z =:= 0.74, sqrt((X - CX)**2 + (Y - CY)**2) > 0.15 -> D = true ; D = false ).
 
+% Where no pose in front of a spot lets the base stand (rejected here, as an open
+% drawer in front of the counter blocks them), the plate goes down at a spot of the
+% same surface whose pose is free.
+test(put_down_spot_with_a_free_standing_pose, true(Moved-Free == true-true)) :-
+    kitchen,
+    designator_create(some(entity, [type(plate)]), Plate),
+    designator_bind(Plate, plate_1),
+    belief_objects:belief_holding(right, plate_1),
+    designator_create(some(location, [on(worktop)]), Worktop),
+    heuristics:put_down_place(Worktop, Plate, right, P1, [SX, SY, _]),
+    forall(( between(-10, 10, I), between(-4, 4, J) ),
+           ( RX is SX + I*0.04, RY is SY + J*0.04,
+             assertz(heuristics:standing_pose_rejected(RX, RY)) )),
+    heuristics:put_down_place(Worktop, Plate, right, P2, [X2, Y2, _]),
+    (   \+ heuristics:rejected_near(X2, Y2) -> Free = true ; Free = false ),
+    retractall(heuristics:standing_pose_rejected(_, _)),
+    P1 = [A1, B1|_], P2 = [A2, B2|_],
+    (   sqrt((A1 - A2)**2 + (B1 - B2)**2) > 0.1 -> Moved = true ; Moved = false ).
+
+% A plate lifted off a cupboard's board is drawn straight back until it is out of the
+% cupboard; once the base has backed off with it (its far edge out), not at all.
+test(plate_withdrawn_until_out_of_the_cupboard, true(Back1-Back2 == true-0.0)) :-
+    kitchen,
+    designator_create(some(entity, [type(plate)]), Plate),
+    designator_bind(Plate, plate_1),
+    robot_state_update(_{time: 10.0, base: [4.3, 3.0, 1.5708],
+                         hand_positions: _{right: [4.3, 3.5, 0.64]}}),
+    grasping_heuristics:record_grip(plate_1, right, grasp(top, 1.5708), [4.3, 3.5, 0.64]),
+    belief_objects:belief_holding(right, plate_1),
+    heuristics:retract_points(Plate, right, [_, OY1, _], _, _),
+    (   OY1 < 3.5 - 0.15 -> Back1 = true ; Back1 = OY1 ),
+    robot_state_update(_{time: 12.0, base: [4.3, 2.5, 1.5708],
+                         hand_positions: _{right: [4.3, 3.0, 0.64]}}),
+    heuristics:retract_points(Plate, right, [_, OY2, _], _, _),
+    Back2 is round(1000*(3.0 - OY2))/1000.0.
+
+% The hand takes a door's handle with the yaw of a grasp of the closed front, up to a
+% door opened at a right angle; opened wider, it comes along the door's face (its
+% approach at right angles to the face's normal), 12 cm before the handle.
+test(handle_taken_along_a_door_opened_wide, true(Same-Along-Before == true-true-true)) :-
+    kitchen,
+    heuristics:handle_grip(cupboard_door, right, _, _, grasp(side, Yaw0)),
+    belief_percepts([_{type: door, pose: [4.0, 3.5, 0.6, 0.0], properties: _{angle: 1.4},
+                       name: cupboard_door}], 1.0, _),
+    heuristics:handle_grip(cupboard_door, right, _, _, grasp(side, Yaw1)),
+    belief_percepts([_{type: door, pose: [4.0, 3.5, 0.6, 0.0], properties: _{angle: 1.8},
+                       name: cupboard_door}], 2.0, _),
+    heuristics:handle_grip(cupboard_door, right, [AX, AY, _], [HX, HY, _], grasp(side, Yaw2)),
+    articulations:handle_normal(cupboard_door, 1.8, [NX, NY]),
+    (   abs(Yaw1 - Yaw0) < 1.0e-9 -> Same = true ; Same = Yaw1-Yaw0 ),
+    (   abs(cos(Yaw2)*NX + sin(Yaw2)*NY) < 1.0e-6 -> Along = true ; Along = Yaw2 ),
+    (   abs(HX - AX - 0.12*cos(Yaw2)) < 1.0e-6, abs(HY - AY - 0.12*sin(Yaw2)) < 1.0e-6
+    ->  Before = true ; Before = false ).
+
+% A plate seen lying on the floor where the robot would stand to take a cup: it stands
+% where its footprint leaves the plate out.
+test(grip_pose_leaves_out_a_thing_on_the_floor, true(Clear == true)) :-
+    kitchen,
+    designator_create(some(entity, [type(cup), colour(red)]), Cup),
+    designator_bind(Cup, cup_1),
+    heuristics:reachable_grip_standing_pose(Cup, right, [X1, Y1, _], _),
+    percept(plate, [X1, Y1, 0.01, 0.0], _{colour: white, status: clean}, P),
+    belief_percepts([P], 5.0, [Fallen]),
+    object_location(Fallen, on(floor)),
+    heuristics:reachable_grip_standing_pose(Cup, right, [X2, Y2, _], _),
+    (   ( abs(X2 - X1) >= 0.32 + 0.12 ; abs(Y2 - Y1) >= 0.32 + 0.12 ) -> Clear = true ; Clear = [X2, Y2] ).
+
 % A dirty cup standing on Alice's cup spot (litter) is not her cup: the cover's cup is
 % still to be placed; a clean cup there is.
 test(a_dirty_cup_on_the_spot_is_not_the_covers_cup, true(Dirty-Clean == false-true)) :-
