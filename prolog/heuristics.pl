@@ -360,30 +360,34 @@ closed_container(Entity, Container) :-
 %   Shift is how far the pose lies beside the one with the shoulder in line with the
 %   entity, where that one is blocked (by an obstacle, or by a door open or to be
 %   opened on the hinge's side); the arm then reaches in at a slant.
+%   Poses whose footprint holds a thing believed on the floor come only after all others
+%   (the base can push a fallen plate aside, but not through every pose).
 reachable_grip_standing_pose(Entity, Hand, Pose, Shift) :-
     entity_object(Entity, Object),
     object_pose(Object, [X, Y, _Z|_]),
     robot_parameter(nearer_step, Step),
+    member(Floor, [clear, any]),
     member(Nearer, [0.0, Step]),
     standing_pose_for_point([X, Y], Hand, Nearer, Pose0, Shift0),
     member(Along, [0.0, 0.12, -0.12, 0.24, -0.24, 0.36, -0.36, 0.48, -0.48]),
     (   closed_container(Entity, _) -> Scene = opened ; Scene = now ),
-    along_face(Pose0, Along, Scene, Pose),
+    along_face(Pose0, Along, Scene, Floor, Pose),
     Shift is Shift0 + abs(Along),
     clear_of_open_doors(Pose),
     clear_of_closed_container_door(Entity, Pose),
     grip_reachable_from(Entity, Hand, Pose), !.
 
-%   along_face(+Pose0, +Along, +Scene, -Pose): Pose0 moved Along metres to its left, on
-%   a free floor for the base (Pose0 itself may be one that free_standing_pose/4 found
-%   no free pose near). With Scene `opened` the container is closed now and will be
+%   along_face(+Pose0, +Along, +Scene, +Floor, -Pose): Pose0 moved Along metres to its
+%   left, on a free floor for the base (Pose0 itself may be one that free_standing_pose/4
+%   found no free pose near); with Floor `clear` also free of things believed on the
+%   floor (floor_free/2), with `any` whatever lies there. With Scene `opened` the container is closed now and will be
 %   opened before the grip: the floor in front of it is not asked about as it is now
 %   (the closed door's handle takes floor that the opened door leaves free);
 %   clear_of_closed_container_door/2 checks the door as it will stand.
-along_face([X0, Y0, Yaw], Along, Scene, [X, Y, Yaw]) :-
+along_face([X0, Y0, Yaw], Along, Scene, Floor, [X, Y, Yaw]) :-
     X is X0 - sin(Yaw)*Along,
     Y is Y0 + cos(Yaw)*Along,
-    floor_free(X, Y),
+    (   Floor == clear -> floor_free(X, Y) ; true ),
     (   Scene == opened
     ->  true
     ;   geometric_property(base_pose_free(X, Y), Free),
@@ -488,17 +492,18 @@ standing_pose_for_point([X, Y], Hand, Nearer, [SX, SY, SYaw], Shift, Free) :-
     hypot(SX - SX0, SY - SY0, Shift).
 
 %   free_standing_pose(+Pose, +Normal, -XY, -Free): Pose, or the nearest of a few poses
-%   beside it along the face or a little further back, whose footprint holds no thing
-%   believed on the floor (floor_free/2), that the geometry oracle does not report
-%   blocked (by an obstacle in the way) and from which the arm has not failed to reach
-%   before (standing_pose_rejected/2), with Free true; Pose
+%   beside it along the face or a little further back, that the geometry oracle does
+%   not report blocked (by an obstacle in the way) and from which the arm has not failed
+%   to reach before, those whose footprint holds no thing believed on the floor
+%   (floor_free/2) first (standing_pose_rejected/2), with Free true; Pose
 %   itself, with Free false, when all are blocked or rejected.
 free_standing_pose([X, Y, _], [NX, NY], [FX, FY], Free) :-
-    (   member(Along-Back, [0.0-0.0, 0.15-0.0, -0.15-0.0, 0.0-0.1, 0.3-0.0, -0.3-0.0]),
+    (   member(Floor, [clear, any]),
+        member(Along-Back, [0.0-0.0, 0.15-0.0, -0.15-0.0, 0.0-0.1, 0.3-0.0, -0.3-0.0]),
         FX is X - NY*Along + NX*Back,
         FY is Y + NX*Along + NY*Back,
         \+ rejected_near(FX, FY),
-        floor_free(FX, FY),
+        (   Floor == clear -> floor_free(FX, FY) ; true ),
         geometric_property(base_pose_free(FX, FY), Answer),
         Answer \== false
     ->  Free = true

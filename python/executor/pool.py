@@ -7,10 +7,14 @@ worker loads the knowledge base once and serves trial after trial. A trial that 
 comes back as a crash record and its worker exits; a worker that dies (a crash in the
 physics engine, a kill) is seen by its process sentinel, its trial recorded as crashed,
 and a new worker takes the next seed. Workers ignore Ctrl-C (the parent stops them) and
-exit on their own when the parent is gone.
+exit on their own when the parent is gone. Each worker's numerical libraries run one
+thread (unless the caller's environment says otherwise): the pool's parallelism is its
+workers, and a BLAS thread per core in every worker would contend with the other
+workers for the same cores.
 """
 from __future__ import annotations
 
+import contextlib
 import multiprocessing
 import os
 import signal
@@ -23,6 +27,21 @@ from typing import Any, Iterable, Iterator
 from .trials import TrialConfig, TrialRunner, crash_record
 
 STOP_TIMEOUT = 5.0      # seconds a worker gets to finish before it is terminated
+THREAD_VARIABLES = ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")
+
+
+@contextlib.contextmanager
+def _one_thread_each() -> Iterator[None]:
+    """The environment a worker is started with: one thread for each numerical library
+    the caller has not set, the caller's environment as it was afterwards."""
+    unset = [name for name in THREAD_VARIABLES if name not in os.environ]
+    for name in unset:
+        os.environ[name] = "1"
+    try:
+        yield
+    finally:
+        for name in unset:
+            os.environ.pop(name, None)
 
 
 def _exit_with_parent(parent: int) -> None:
@@ -63,7 +82,8 @@ class _Worker:
     def __init__(self, context: Any, config: TrialConfig) -> None:
         self.conn, child = context.Pipe()
         self.process = context.Process(target=_serve, args=(child, config, os.getpid()), daemon=True)
-        self.process.start()
+        with _one_thread_each():
+            self.process.start()
         child.close()
         self.seed: int | None = None
         self.started = 0.0

@@ -212,3 +212,13 @@ def test_trials_refuse_an_out_file_of_another_goal_or_kind(tmp_path, capsys):
     assert main(["trials", GOAL, "--seeds", "0", "--out", str(out)]) == 2
     assert "arms_idle" in capsys.readouterr().err
     assert out.read_text() == '{"goal": "arms_idle", "seed": 0, "success": true}\n'
+
+
+def test_workers_start_with_one_thread_per_numerical_library(monkeypatch):
+    from executor.pool import THREAD_VARIABLES, _one_thread_each
+    monkeypatch.delenv("OPENBLAS_NUM_THREADS", raising=False)
+    monkeypatch.setenv("OMP_NUM_THREADS", "3")     # the caller's choice is kept
+    with _one_thread_each():
+        inside = {name: os.environ.get(name) for name in THREAD_VARIABLES}
+    assert inside["OPENBLAS_NUM_THREADS"] == "1" and inside["OMP_NUM_THREADS"] == "3"
+    assert "OPENBLAS_NUM_THREADS" not in os.environ and os.environ["OMP_NUM_THREADS"] == "3"
