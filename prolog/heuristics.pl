@@ -77,7 +77,6 @@ robot_parameter(finger_velocity, 0.05).      % m/s
 robot_parameter(lift_height, 0.12).
 robot_parameter(lift_height_inside, 0.03).   % under a cupboard's board
 robot_parameter(lift_height_drawer, 0.15).   % out of a drawer, at least
-robot_parameter(withdraw_reach, 0.42).     % the nearest a held thing is drawn back to, in front of the base
 robot_parameter(drawer_rim_clearance, 0.08). % a held thing's bottom over a drawer's rim (its front is 4.5 cm above)
 robot_parameter(two_hand_lift_height, 0.25). % a pot over what stands beside it
 robot_parameter(two_hand_carry_bottom, 1.05). % and its bottom over a colander on the worktop, m
@@ -380,10 +379,11 @@ reachable_grip_standing_pose(Entity, Hand, Pose, Shift) :-
 %   along_face(+Pose0, +Along, +Scene, +Floor, -Pose): Pose0 moved Along metres to its
 %   left, on a free floor for the base (Pose0 itself may be one that free_standing_pose/4
 %   found no free pose near); with Floor `clear` also free of things believed on the
-%   floor (floor_free/2), with `any` whatever lies there. With Scene `opened` the container is closed now and will be
-%   opened before the grip: the floor in front of it is not asked about as it is now
-%   (the closed door's handle takes floor that the opened door leaves free);
-%   clear_of_closed_container_door/2 checks the door as it will stand.
+%   floor (floor_free/2), with `any` whatever lies there. With Scene `opened` the
+%   container is closed now and will be opened before the grip: the floor in front of
+%   it is not asked about as it is now (the closed door's handle takes floor that the
+%   opened door leaves free); clear_of_closed_container_door/2 checks the door as it
+%   will stand.
 along_face([X0, Y0, Yaw], Along, Scene, Floor, [X, Y, Yaw]) :-
     X is X0 - sin(Yaw)*Along,
     Y is Y0 + cos(Yaw)*Along,
@@ -494,9 +494,9 @@ standing_pose_for_point([X, Y], Hand, Nearer, [SX, SY, SYaw], Shift, Free) :-
 %   free_standing_pose(+Pose, +Normal, -XY, -Free): Pose, or the nearest of a few poses
 %   beside it along the face or a little further back, that the geometry oracle does
 %   not report blocked (by an obstacle in the way) and from which the arm has not failed
-%   to reach before, those whose footprint holds no thing believed on the floor
-%   (floor_free/2) first (standing_pose_rejected/2), with Free true; Pose
-%   itself, with Free false, when all are blocked or rejected.
+%   to reach before (standing_pose_rejected/2), with Free true; those whose footprint
+%   holds no thing believed on the floor (floor_free/2) come first. Pose itself, with
+%   Free false, when all are blocked or rejected.
 free_standing_pose([X, Y, _], [NX, NY], [FX, FY], Free) :-
     (   member(Floor, [clear, any]),
         member(Along-Back, [0.0-0.0, 0.15-0.0, -0.15-0.0, 0.0-0.1, 0.3-0.0, -0.3-0.0]),

@@ -6,7 +6,7 @@
             hands_shifted/5,            % +Object, +[X, Y], +DZ, -Left, -Right
             two_hand_lift/4,            % +Entity, -Left, -Right, -Grasps
             retract_points/5,           % +Entity, +Hand, -Out, -Carry, -Grasp
-            withdraw_distance/2,        % +Out, -Distance
+            withdraw_distance/3,        % +Hand, +Out, -Distance
             raised_point/3,             % +Hand, +Rise, -Point
             drop_trajectory/6,          % +Entity, +Hand, +Point, -Approach, -Put, -Grasp
             drop_reachable_from/4,      % +Object, +Hand, +Point, +Pose
@@ -263,8 +263,7 @@ two_hand_lift(Entity, [LX, LY, LZ], [RX, RY, RZ], Grasps) :-
 %!  retract_points(+Entity, +Hand, -Out, -Carry, -Grasp) is det.
 %
 %   Withdrawing a lifted entity: straight back along the approach until the entity is
-%   out of the furniture it was taken from (Out is where the hand is when its far edge
-%   is out already), then to the carry pose beside the robot,
+%   out of the furniture it was taken from, then to the carry pose beside the robot,
 %   which keeps it upright while the base drives: the entity's centre 0.25 m to the
 %   arm's side and 0.3 m in front of the base, or nearer for a wide thing, so that it
 %   ends 0.34 m in front and clears what the robot stands at; the hand at 0.95 m.
@@ -279,20 +278,13 @@ retract_points(Entity, Hand, Out, [CX, CY, CZ], Grasp) :-
     depth_inside_furniture([X, Y], Depth),
     grip_offset(Object, Ahead0, Left, _),
     Ahead is max(0.0, Ahead0),
-    entity_radius(Object, Radius),
-    Far is Ahead + Radius,                  % the entity's far edge, ahead of the hand
-    FX is X + Far*cos(Yaw),
-    FY is Y + Far*sin(Yaw),
-    depth_inside_furniture([FX, FY], FarDepth),
-    (   FarDepth > 0.0
-    ->  Back is Depth + Ahead + 0.13
-    ;   Back = 0.0                          % out already (the base backed off with it)
-    ),
+    Back is Depth + Ahead + 0.13,
     OX is X - Back*cos(Yaw),
     OY is Y - Back*sin(Yaw),
     Out = [OX, OY, Z],
     robot_base_pose([BX, BY, BYaw]),
     (   Hand == left -> Side0 = 0.25 ; Side0 = -0.25 ),
+    entity_radius(Object, Radius),
     Centre is min(0.3, 0.34 - Radius),
     Forward is max(0.1, Centre - Ahead),
     Side is Side0 - Left,
@@ -311,18 +303,17 @@ raised_point(Hand, Rise, [X, Y, Z]) :-
     heuristics:hand_position(Hand, [X, Y, Z0]),
     Z is Z0 + Rise.
 
-%!  withdraw_distance(+Out, -Distance) is det.
+%!  withdraw_distance(+Hand, +Out, -Distance) is det.
 %
-%   How far the base backs off, the arm held still, so that the point Out the hand is
-%   to withdraw to lies `withdraw_reach` in front of the base, where the arm can draw a
-%   held thing back to (a plate taken from a low shelf is withdrawn close to the body);
-%   at most 0.35 m.
+%   How far the base backs off, the arm held still, so that the entity Hand holds comes
+%   out of the furniture: as far as the hand is from the point Out it was to withdraw
+%   to, at least 5 cm, at most 0.4 m.
+%
+%   @throws plan_failure(hand_unavailable, Context) if the hand's position is unknown.
 
-withdraw_distance([X, Y|_], Distance) :-
-    robot_base_pose([BX, BY, Yaw]),
-    heuristics:robot_parameter(withdraw_reach, Reach),
-    Ahead is (X - BX)*cos(Yaw) + (Y - BY)*sin(Yaw),
-    Distance is min(0.35, max(0.05, Reach - Ahead)).
+withdraw_distance(Hand, [OX, OY|_], Distance) :-
+    heuristics:hand_position(Hand, [X, Y|_]),
+    Distance is min(0.4, max(0.05, sqrt((X - OX)**2 + (Y - OY)**2))).
 
 depth_inside_furniture(XY, Depth) :-
     (   heuristics:furniture_at_point(XY, Furniture),

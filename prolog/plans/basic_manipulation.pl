@@ -155,21 +155,16 @@ plans:plan(entity_lifted(Entity, both),
           description: "Lift the entity with both hands."
         }).
 
+% Each way of withdrawing is planned when it is tried, from where the hand is then.
 plans:plan(entity_retracted(Entity, Hand),
     plan{ level: basic_manipulation,
           inputs: [entity-Entity, hand-Hand],
           heuristics: [one_hand(Hand)],
           subgoals: monitor(not(touching(Hand)), entity_lost,
-                            achieve(entity_withdrawn_straight(Entity, Hand))),
-          recover: [location_unreachable],
-          % The straight way back is out of reach: withdraw on a planned path; where the
-          % arm cannot draw the entity back so near the body, back the base off with it.
-          % Each retry plans the straight withdrawal anew from where the hand is then.
-          recovery: [ recovery(location_unreachable, 1,
-                               retry(seq([achieve(entity_withdrawn_planned(Entity, Hand))]))),
-                      recovery(location_unreachable, 2,
-                               retry(seq([achieve(entity_withdrawn_by_base(Entity, Hand))]))) ],
-          description: "Withdraw the lifted entity out of the furniture and hold it in the carry pose."
+                            try_in_order([ achieve(entity_withdrawn_straight(Entity, Hand)),
+                                           achieve(entity_withdrawn_planned(Entity, Hand)),
+                                           achieve(entity_withdrawn_by_base(Entity, Hand)) ])),
+          description: "Withdraw the lifted entity out of the furniture and hold it in the carry pose: straight back, else on a planned path, else with the base backing off."
         }).
 
 plans:plan(entity_withdrawn_straight(Entity, Hand),
@@ -178,17 +173,29 @@ plans:plan(entity_withdrawn_straight(Entity, Hand),
           heuristics: [one_hand(Hand), retract_points(Entity, Hand, Out, Carry, Grasp)],
           subgoals: seq([ achieve(hand_at_pose_via(Hand, Out, Grasp, [])),
                           achieve(hand_at_pose(Hand, Carry, Grasp)) ]),
-          description: "Draw the held entity straight back until it is out of the furniture (not at all where it already is), then take it to the carry pose on a planned path."
+          description: "Draw the held entity straight back until it is out of the furniture, then take it to the carry pose on a planned path."
         }).
 
+plans:plan(entity_withdrawn_planned(Entity, Hand),
+    plan{ level: basic_manipulation,
+          inputs: [entity-Entity, hand-Hand],
+          heuristics: [one_hand(Hand), retract_points(Entity, Hand, Out, Carry, Grasp)],
+          subgoals: seq([ achieve(hand_at_pose(Hand, Out, Grasp)),
+                          achieve(hand_at_pose(Hand, Carry, Grasp)) ]),
+          description: "Withdraw the held entity out of the furniture on a planned path, when the straight way back is out of reach, then take it to the carry pose."
+        }).
+
+% The arm cannot draw the entity back so near the body (a plate from a low shelf, the
+% robot standing close): the base backs off with it as far as the hand had to come
+% back, and the arm takes it from there to the carry pose.
 plans:plan(entity_withdrawn_by_base(Entity, Hand),
     plan{ level: basic_manipulation,
           inputs: [entity-Entity, hand-Hand],
-          heuristics: [ one_hand(Hand), retract_points(Entity, Hand, Out, _Carry, _Grasp),
-                        withdraw_distance(Out, Distance) ],
-          subgoals: monitor(not(touching(Hand)), entity_lost,
-                            achieve(robot_backed_off(Distance))),
-          description: "Back the base off with the held entity, the arm held still, until the point the hand withdraws to is far enough in front of the base for the arm to reach."
+          heuristics: [ one_hand(Hand), retract_points(Entity, Hand, Out, Carry, Grasp),
+                        withdraw_distance(Hand, Out, Distance) ],
+          subgoals: seq([ achieve(robot_backed_off(Distance)),
+                          achieve(hand_at_pose(Hand, Carry, Grasp)) ]),
+          description: "Back the base off with the held entity, the arm held still, until the entity is out of the furniture, then take it to the carry pose on a planned path."
         }).
 
 plans:plan(entity_retracted(_Entity, both),
@@ -196,15 +203,6 @@ plans:plan(entity_retracted(_Entity, both),
           inputs: [entity-_, hand-both],
           subgoals: seq([]),
           description: "An entity held with both hands is carried where it was lifted to, above what stood beside it."
-        }).
-
-plans:plan(entity_withdrawn_planned(Entity, Hand),
-    plan{ level: basic_manipulation,
-          inputs: [entity-Entity, hand-Hand],
-          heuristics: [one_hand(Hand), retract_points(Entity, Hand, Out, _Carry, Grasp)],
-          subgoals: monitor(not(touching(Hand)), entity_lost,
-                            achieve(hand_at_pose(Hand, Out, Grasp))),
-          description: "Withdraw the held entity out of the furniture on a planned path, when the straight way back is out of reach."
         }).
 
 plans:plan(entity_dropped(Entity, Hand, Location),

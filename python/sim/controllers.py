@@ -260,6 +260,15 @@ class GripperGoal:
             else:
                 self.stalled = 0.0
         if self.elapsed > self.timeout:
+            if self.closing:
+                # fingers that push a light thing along before both bear on it may never
+                # stall together; closed on the same thing when time is up, they hold it
+                touched = hands.touched(self.hand)
+                common = touched[0] & touched[1]
+                if common:
+                    body, link = held_pair(common, robot.static_bodies)
+                    self.holding = robot.grasp(self.hand, body, link)
+                    return True
             touch = hands.touch(self.hand)
             raise GoalError("grip_failure", reason="the fingers are blocked", touch=list(touch))
         return False

@@ -332,8 +332,9 @@ test(put_down_spot_with_a_free_standing_pose, true(Moved-Free == true-true)) :-
     (   sqrt((A1 - A2)**2 + (B1 - B2)**2) > 0.1 -> Moved = true ; Moved = false ).
 
 % A plate lifted off a cupboard's board is drawn straight back until it is out of the
-% cupboard; once the base has backed off with it (its far edge out), not at all.
-test(plate_withdrawn_until_out_of_the_cupboard, true(Back1-Back2 == true-0.0)) :-
+% cupboard (its far edge past the front); where the arm cannot, the base backs off
+% with it as far as the hand had to come back.
+test(plate_withdrawn_until_out_of_the_cupboard, true(Out-D == true-0.2)) :-
     kitchen,
     designator_create(some(entity, [type(plate)]), Plate),
     designator_bind(Plate, plate_1),
@@ -341,12 +342,11 @@ test(plate_withdrawn_until_out_of_the_cupboard, true(Back1-Back2 == true-0.0)) :
                          hand_positions: _{right: [4.3, 3.5, 0.64]}}),
     grasping_heuristics:record_grip(plate_1, right, grasp(top, 1.5708), [4.3, 3.5, 0.64]),
     belief_objects:belief_holding(right, plate_1),
-    heuristics:retract_points(Plate, right, [_, OY1, _], _, _),
-    (   OY1 < 3.5 - 0.15 -> Back1 = true ; Back1 = OY1 ),
-    robot_state_update(_{time: 12.0, base: [4.3, 2.5, 1.5708],
-                         hand_positions: _{right: [4.3, 3.0, 0.64]}}),
-    heuristics:retract_points(Plate, right, [_, OY2, _], _, _),
-    Back2 is round(1000*(3.0 - OY2))/1000.0.
+    heuristics:retract_points(Plate, right, [OX, OY, OZ], _, _),
+    object_pose(plate_1, [_, PY, _, _]),
+    (   PY - (3.5 - OY) + 0.12 < 3.755 - 0.45/2 -> Out = true ; Out = OY ),
+    grasping_heuristics:withdraw_distance(right, [OX, OY, OZ], D0),
+    D is round(1000*D0)/1000.0.
 
 % The hand takes a door's handle with the yaw of a grasp of the closed front, up to a
 % door opened at a right angle; opened wider, it comes along the door's face (its
