@@ -109,7 +109,7 @@ placing_solution(Props, Location) :-
     ->  domain_error(location_description, Props)
     ;   true
     ),
-    include(spot_free(Entity, Clearance), Spots, Free),
+    include(spot_free(Props, Entity, Clearance), Spots, Free),
     (   Free == []
     ->  Spots = [spot(_, Place, _)|_],
         throw(plan_failure(location_occupied, _{place: Place, designator: Props}))
@@ -315,14 +315,33 @@ placed_radius(class(C), R) :-
 placed_radius(Entity, R) :-
     entity_radius(Entity, R).
 
-spot_free(Entity, Clearance, spot([X, Y, Z], Place, _)) :-
+spot_free(Props, Entity, Clearance, spot([X, Y, Z], Place, _)) :-
     \+ ( objects_at(Place, Other),
          Other \== Entity,
          object_pose(Other, [OX, OY, OZ, _]),
          standing_on(OZ, Z),
          entity_radius(Other, R),
-         (OX-X)**2 + (OY-Y)**2 < (Clearance + R)**2
+         (OX-X)**2 + (OY-Y)**2 < (Clearance + R)**2,
+         \+ cover_neighbour(Props, Entity, Other)
        ).
+
+%   cover_neighbour(+Props, +Entity, +Other): Props describe a spot of a cover, and
+%   Other, of another kind than Entity, lies at its own spot of the same cover (the
+%   plate, where the knife goes beside it): the cover's layout keeps the two apart, so
+%   Other neither takes the spot's room nor litters it, though the circles the two are
+%   judged by overlap (a knife's is as wide as it is long).
+cover_neighbour(Props, Entity, Other) :-
+    memberchk(matches(entity_cover_location(_)), Props),
+    catch(seat_of(Props, _, Seat), error(_, _), fail),
+    object_type(Other, OtherType),
+    (   Entity = class(Type) -> true ; object_type(Entity, Type) ),
+    OtherType \== Type,
+    catch(cover_location(Seat, Other, [CX, CY, CZ]), error(_, _), fail),
+    catch(cover_location(Seat, Entity, [EX, EY, _]), error(_, _), fail),
+    (CX - EX)**2 + (CY - EY)**2 > 0.05**2,     % a spot of its own (a bowl's is the plate's)
+    object_pose(Other, [X, Y, Z|_]),
+    abs(Z - CZ) < 0.15,
+    (X - CX)**2 + (Y - CY)**2 < 0.1**2.
 
 %!  standing_on(+CentreZ, +SurfaceZ) is semidet.
 %
@@ -438,7 +457,8 @@ location_obstructions(Props, Point, Objects) :-
               object_pose(Other, [OX, OY, OZ, _]),
               standing_on(OZ, Z),
               entity_radius(Other, R),
-              (OX-X)**2 + (OY-Y)**2 < (Clearance + R)**2
+              (OX-X)**2 + (OY-Y)**2 < (Clearance + R)**2,
+              \+ cover_neighbour(Props, Entity, Other)
             ),
             Objects).
 

@@ -236,6 +236,31 @@ test(cover_spot_taken_throws_location_occupied,
     designator_solution(some(location, [at(preferred_seating_location(alice, table)),
                                         matches(entity_cover_location(plate_1))]), _).
 
+% Alice's plate, put down 4 cm off its spot towards the fork's: the fork's spot is
+% free all the same, and the plate is no litter of it (the circles a plate and a long
+% fork are judged by overlap; the cover's layout keeps them apart).
+test(a_cover_plate_beside_the_fork_spot_is_no_litter, true(Spot-Litter == true-[])) :-
+    kitchen,
+    locations:cover_location(seat_south, plate_1, [PX, PY, PZ]),
+    locations:cover_location(seat_south, fork_1, [FX, FY, _]),
+    D is sqrt((FX - PX)**2 + (FY - PY)**2),
+    X is PX + 0.04*(FX - PX)/D, Y is PY + 0.04*(FY - PY)/D, Z is PZ + 0.0125,
+    percept(plate, [X, Y, Z, 0.0], _{colour: red, status: clean}, P),
+    belief_percepts([P], 2.0, [Plate]),
+    Cover = some(location, [at(preferred_seating_location(alice, table)),
+                            matches(entity_cover_location(fork_1))]),
+    (   designator_solution(Cover, [SX, SY, _]),
+        sqrt((SX - FX)**2 + (SY - FY)**2) < 0.05
+    ->  Spot = true
+    ;   Spot = false
+    ), !,
+    designator_create(some(entity, [type(fork)]), Fork),
+    designator_bind(Fork, fork_1),
+    designator_create(Cover, CoverId),
+    findall(T, heuristics:location_litter(CoverId, Fork, T), Litter0),
+    exclude(==(fork_1), Litter0, Litter1),
+    (   memberchk(Plate, Litter1) -> Litter = Litter1 ; Litter = [] ).
+
 test(free_spot_on_littered_table, true(Free)) :-
     kitchen,
     designator_solution(some(location, [on(table), for(cup_1)]), [X0, Y0, _]), !,
