@@ -4,7 +4,8 @@
 :- use_module(library(lists), [member/2]).
 :- use_module(designators).
 :- use_module(designators/entities, [entity_radius/2]).
-:- use_module(designators/locations, [location_contains/2, location_obstructions/3, standing_on/2]).
+:- use_module(designators/locations, [location_contains/2, location_obstructions/3, standing_on/2,
+                                      cover_neighbours/3, cover_location/3]).
 :- use_module(designators/trajectories, [pre_grasp_point/5]).
 :- use_module(beliefs).
 :- use_module(semantic_map).
@@ -649,7 +650,9 @@ litter_destination(_Thing, some(location, [on(worktop)])).
 
 %!  location_free(+Point, +Entity) is semidet.
 %
-%   No other believed object stands where Entity is to be put (a littered table).
+%   No other believed object stands where Entity is to be put (a littered table); at
+%   Entity's spot of a cover, the cover's other things at their own spots do not count
+%   (cover_neighbours/3).
 
 location_free([X, Y, Z], Entity) :-
     entity_object(Entity, Object),
@@ -661,5 +664,9 @@ location_free([X, Y, Z], Entity) :-
          standing_on(OZ, Z),
          entity_radius(Other, RO),
          hypot(OX - X, OY - Y, D),
-         D < R + RO
+         D < R + RO,
+         \+ ( cover_neighbours(Seat, Object, Other),
+              catch(cover_location(Seat, Object, [SX, SY, _]), error(_, _), fail),
+              hypot(SX - X, SY - Y, DS),
+              DS < 0.1 )
        ).

@@ -5,6 +5,7 @@
             cover_location/3,           % +Seat, +Entity, -[X, Y, Z]
             location_contains/2,        % +Properties, +Object
             location_obstructions/3,    % +Properties, -Point, -Objects
+            cover_neighbours/3,         % ?Seat, +Entity, +Other
             standing_on/2               % +CentreZ, +SurfaceZ
           ]).
 :- use_module(library(error), [existence_error/2, domain_error/2]).
@@ -326,22 +327,32 @@ spot_free(Props, Entity, Clearance, spot([X, Y, Z], Place, _)) :-
        ).
 
 %   cover_neighbour(+Props, +Entity, +Other): Props describe a spot of a cover, and
-%   Other, of another kind than Entity, lies at its own spot of the same cover (the
-%   plate, where the knife goes beside it): the cover's layout keeps the two apart, so
-%   Other neither takes the spot's room nor litters it, though the circles the two are
-%   judged by overlap (a knife's is as wide as it is long).
+%   Other is Entity's neighbour in that cover (cover_neighbours/3).
 cover_neighbour(Props, Entity, Other) :-
     memberchk(matches(entity_cover_location(_)), Props),
     catch(seat_of(Props, _, Seat), error(_, _), fail),
+    cover_neighbours(Seat, Entity, Other).
+
+%!  cover_neighbours(?Seat, +Entity, +Other) is semidet.
+%
+%   Other, of another kind than Entity (an object or class(Type)), lies at its own spot
+%   of the cover at Seat, a spot apart from Entity's there (a bowl's is the plate's):
+%   the cover's layout keeps the two apart, so Other neither takes the room of
+%   Entity's spot nor litters it, though the circles the two are judged by overlap (a
+%   knife's is as wide as it is long). Seat unbound: at any seat.
+
+cover_neighbours(Seat, Entity, Other) :-
     object_type(Other, OtherType),
     (   Entity = class(Type) -> true ; object_type(Entity, Type) ),
     OtherType \== Type,
-    catch(cover_location(Seat, Other, [CX, CY, CZ]), error(_, _), fail),
-    catch(cover_location(Seat, Entity, [EX, EY, _]), error(_, _), fail),
-    (CX - EX)**2 + (CY - EY)**2 > 0.05**2,     % a spot of its own (a bowl's is the plate's)
     object_pose(Other, [X, Y, Z|_]),
+    seat(_, Seat, _),
+    catch(cover_location(Seat, Other, [CX, CY, CZ]), error(_, _), fail),
     abs(Z - CZ) < 0.15,
-    (X - CX)**2 + (Y - CY)**2 < 0.1**2.
+    (X - CX)**2 + (Y - CY)**2 < 0.1**2,
+    catch(cover_location(Seat, Entity, [EX, EY, _]), error(_, _), fail),
+    (CX - EX)**2 + (CY - EY)**2 > 0.05**2,
+    !.
 
 %!  standing_on(+CentreZ, +SurfaceZ) is semidet.
 %

@@ -237,12 +237,12 @@ test(cover_spot_taken_throws_location_occupied,
                                         matches(entity_cover_location(plate_1))]), _).
 
 % Alice's plate, put down 4 cm off its spot towards the fork's: the fork's spot is
-% free all the same, and the plate is no litter of it (the circles a plate and a long
+% free all the same (as chosen and on arrival), and the plate is no litter of it (the circles a plate and a long
 % fork are judged by overlap; the cover's layout keeps them apart).
-test(a_cover_plate_beside_the_fork_spot_is_no_litter, true(Spot-Litter == true-[])) :-
+test(a_cover_plate_beside_the_fork_spot_is_no_litter, true(Spot-Litter-Free == true-[]-true)) :-
     kitchen,
     locations:cover_location(seat_south, plate_1, [PX, PY, PZ]),
-    locations:cover_location(seat_south, fork_1, [FX, FY, _]),
+    locations:cover_location(seat_south, fork_1, [FX, FY, FZ]),
     D is sqrt((FX - PX)**2 + (FY - PY)**2),
     X is PX + 0.04*(FX - PX)/D, Y is PY + 0.04*(FY - PY)/D, Z is PZ + 0.0125,
     percept(plate, [X, Y, Z, 0.0], _{colour: red, status: clean}, P),
@@ -259,7 +259,8 @@ test(a_cover_plate_beside_the_fork_spot_is_no_litter, true(Spot-Litter == true-[
     designator_create(Cover, CoverId),
     findall(T, heuristics:location_litter(CoverId, Fork, T), Litter0),
     exclude(==(fork_1), Litter0, Litter1),
-    (   memberchk(Plate, Litter1) -> Litter = Litter1 ; Litter = [] ).
+    (   memberchk(Plate, Litter1) -> Litter = Litter1 ; Litter = [] ),
+    (   heuristics:location_free([FX, FY, FZ], Fork) -> Free = true ; Free = false ).
 
 test(free_spot_on_littered_table, true(Free)) :-
     kitchen,
