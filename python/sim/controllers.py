@@ -237,7 +237,7 @@ class GripperGoal:
         return done
 
     def _tick(self, dt: float) -> bool:
-        robot, hands = self.robot, self.robot.hands
+        hands = self.robot.hands
         self.elapsed += dt
         opening = hands.opening(self.hand)
         speed = self.end_velocity if abs(opening - self.target) < 0.01 else self.velocity
@@ -254,9 +254,7 @@ class GripperGoal:
                     common = touched[0] & touched[1]
                     if not common:
                         raise GoalError("grip_failure", reason="the fingers touch different things")
-                    body, link = held_pair(common, robot.static_bodies)
-                    self.holding = robot.grasp(self.hand, body, link)
-                    return True
+                    return self._hold(common)
             else:
                 self.stalled = 0.0
         if self.elapsed > self.timeout:
@@ -266,12 +264,16 @@ class GripperGoal:
                 touched = hands.touched(self.hand)
                 common = touched[0] & touched[1]
                 if common:
-                    body, link = held_pair(common, robot.static_bodies)
-                    self.holding = robot.grasp(self.hand, body, link)
-                    return True
+                    return self._hold(common)
             touch = hands.touch(self.hand)
             raise GoalError("grip_failure", reason="the fingers are blocked", touch=list(touch))
         return False
+
+    def _hold(self, common: set[tuple[int, int]]) -> bool:
+        """Hold what both fingers are closed on; the goal is done."""
+        body, link = held_pair(common, self.robot.static_bodies)
+        self.holding = self.robot.grasp(self.hand, body, link)
+        return True
 
     def result(self) -> dict[str, Any]:
         hands = self.robot.hands
