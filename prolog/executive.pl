@@ -10,6 +10,7 @@
             executive_perceive/2,       % +DesignatorText, -Object
             executive_goal/3,           % +Name, +Options, -GoalText
             executive_reset/0,
+            executive_world/1,          % +WorldFile
             executive_query/3,          % +QueryText, +Limit, -Solutions
             term_text/2,                % +Term, -Text
             plan_dict/2,                % +PlanTerm, -Dict
@@ -27,6 +28,7 @@
 :- use_module(heuristics).
 :- use_module(designators).
 :- use_module(beliefs).
+:- use_module(semantic_map, [semantic_map_file/1, semantic_map_load/1]).
 :- use_module(transformations, [plan_transformed/3, plan_transformed/4, transformation_names/2,
                                 transformations_select/1]).
 
@@ -368,6 +370,23 @@ executive_reset :-
     retractall(heuristics:grip_record(_, _, _, _)),
     retractall(heuristics:closing_deferred(_)),
     retractall(heuristics:standing_pose_rejected(_, _)).
+
+%!  executive_world(+File) is det.
+%
+%   The semantic map is the one of the world file File (the one the simulator was built
+%   from): loaded unless it is the map already held.  A relative File is resolved
+%   against the project directory.
+%
+%   @error as semantic_map_load/1.
+
+executive_world(File0) :-
+    atom_string(File1, File0),
+    (   semantic_map_file(Current),
+        absolute_file_name(File1, File, [relative_to(Current)]),   % absolute stays absolute
+        File == Current
+    ->  true
+    ;   semantic_map_load(File1)
+    ).
 
 %!  plan_dict(+Plan, -Dict) is det.
 %

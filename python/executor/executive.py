@@ -24,6 +24,7 @@ from .tasks import Context, Task, TaskStatus
 from .trace import Trace
 
 Q_RESET = "executive:executive_reset"
+Q_WORLD = "executive:executive_world(F)"
 Q_CHECK = "plans:plan_check"
 Q_TRANSFORM = "executive:executive_transformations(T, N)"
 Q_ROBOT_STATE = "beliefs:robot_state_update(S)"
@@ -181,6 +182,7 @@ class Executive:
         as the library states them), ``default`` or names separated by commas. The result
         speaks of this run only, even when the simulator or the trace served others."""
         self.kb.once(Q_RESET)
+        self.kb.once(Q_WORLD, {"F": str(self.sim.world.path.resolve())})
         transformations = [str(n) for n in self.kb.once(Q_TRANSFORM, {"T": transform})["N"]]
         self._last_state = {}
         self._untold = {}

@@ -35,7 +35,12 @@ POSITION_TOLERANCE = 0.01
 # everything, but it did not see things at rest while the robot rested too, and the plans
 # were made with it: with an 8 mm margin here the cupboard path of a wet gripper finds no
 # hand for its cup.
-TOLERANCES = Tolerances(margin=0.0, touch_depth=0.005, held_depth=0.002, pressed_down=-0.7)
+# A planned motion is first sought with the arm touching no loose thing and what it holds
+# keeping carry_clearance from them (see Query.clear_of_loose), and only where there is
+# no such path with the tolerances above.
+TOLERANCES = Tolerances(margin=0.0, touch_depth=0.005, held_depth=0.002, pressed_down=-0.7, carry_clearance=0.03)
+CLEAR_ITERATIONS = 400
+STEP_JUMP = 0.4  # rad: the most a joint may turn between two steps of a straight path
 GOOD_CLEARANCE = 0.03
 SOLUTIONS_KEPT = 4096
 ANGLE_TOLERANCE = 0.1
@@ -263,38 +268,71 @@ class ArmKinematics:
             point = [a + (b - a) * k / count for a, b in zip(start, goal)]
             solution = self.solve(arm, point, orientation(k / count), seed=q, collision_free=False)
             if solution is None:
+                solution = self._near_solution(arm, point, orientation(k / count), q)
+            if solution is None:
                 return None
             q = solution
             out.append(np.array(q))
         return out
 
-    def _colliding(self, arm: str, query: Query) -> bool:
-        """True if the arm (at its current teleported joints) or what it holds hits something
-        (the tolerances are `TOLERANCES`, see collision_world)."""
-        grasp = self.hands.grasps.get(arm)
-        carrying = grasp is not None and query.held == grasp.body
-        wrist = self.solids[arm].place(self.robot.arms[arm].wrist if carrying else None)
-        if query.arm_colliding(self.solids[arm]):
-            return True
-        return carrying and wrist is not None and query.held_colliding(compose(wrist, LinkPose(*grasp.relative)))
-
-    def config_valid(self, arm: str) -> Callable[[np.ndarray], bool]:
-        """A validity test of arm configurations for the planner (restores nothing itself)."""
-        query = self.query(arm)
-
-        def valid(q: np.ndarray) -> bool:
-            self.robot.set_arm(arm, q)
-            return not self._colliding(arm, query)
-        return valid
-
-    def plan(self, arm: str, goal: Sequence[float]) -> list[np.ndarray] | None:
-        """A collision-free joint path from the current angles to goal; joints are restored."""
+    def _near_solution(self, arm: str, position: Sequence[float], orientation: Sequence[float],
+                       q: Sequence[float]) -> tuple[float, ...] | None:
+        """IK for a step of a straight path that did not converge from the step before
+        (near the arm's full stretch the iteration creeps): started from the two-link
+        elbow solutions instead, and taken only where no joint jumps by more than
+        STEP_JUMP from `q`, so that the path stays a path. Joints are restored."""
         robot = self.robot
         arm_idx = robot.arms[arm]
         saved = robot.joint_positions(arm_idx.joints)
         velocities = robot.joint_velocities(arm_idx.joints)
         try:
-            return rrt_connect(saved, goal, arm_idx.lower, arm_idx.upper, self.config_valid(arm), self.rng)
+            for start in self._elbow_seeds(arm, position, orientation):
+                solution = self._converge(arm, start, position, orientation)
+                if solution is not None and max(abs(a - b) for a, b in zip(solution, q)) <= STEP_JUMP:
+                    return solution
+            return None
+        finally:
+            robot.set_arm(arm, saved, velocities)
+
+    def _colliding(self, arm: str, query: Query, clear: bool = False) -> bool:
+        """True if the arm (at its current teleported joints) or what it holds hits something
+        (the tolerances are `TOLERANCES`, see collision_world); with `clear`, also where
+        the arm touches a loose thing or what it holds comes closer to one than the carry
+        clearance."""
+        grasp = self.hands.grasps.get(arm)
+        carrying = grasp is not None and query.held == grasp.body
+        wrist = self.solids[arm].place(self.robot.arms[arm].wrist if carrying else None)
+        if query.arm_colliding(self.solids[arm]):
+            return True
+        carried = compose(wrist, LinkPose(*grasp.relative)) if carrying and wrist is not None else None
+        if carried is not None and query.held_colliding(carried):
+            return True
+        return clear and not query.clear_of_loose(self.solids[arm], carried)
+
+    def config_valid(self, arm: str, clear: bool = False) -> Callable[[np.ndarray], bool]:
+        """A validity test of arm configurations for the planner (restores nothing itself)."""
+        query = self.query(arm)
+
+        def valid(q: np.ndarray) -> bool:
+            self.robot.set_arm(arm, q)
+            return not self._colliding(arm, query, clear)
+        return valid
+
+    def plan(self, arm: str, goal: Sequence[float]) -> list[np.ndarray] | None:
+        """A collision-free joint path from the current angles to goal, clear of loose
+        things where there is one (`Query.clear_of_loose`); joints are restored."""
+        robot = self.robot
+        arm_idx = robot.arms[arm]
+        saved = robot.joint_positions(arm_idx.joints)
+        velocities = robot.joint_velocities(arm_idx.joints)
+        try:
+            clear = self.config_valid(arm, clear=True)
+            path = None
+            if clear(np.asarray(saved, float)) and clear(np.asarray(goal, float)):
+                path = rrt_connect(saved, goal, arm_idx.lower, arm_idx.upper, clear, self.rng,
+                                   max_iterations=CLEAR_ITERATIONS)
+            return path if path is not None else rrt_connect(saved, goal, arm_idx.lower, arm_idx.upper,
+                                                             self.config_valid(arm), self.rng)
         finally:
             robot.set_arm(arm, saved, velocities)
 

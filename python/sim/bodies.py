@@ -136,24 +136,31 @@ def cylinder(radius: float, length: float, centre: tuple[float, float, float]) -
 
 
 def open_cylinder(radius: float, height: float, wall: float, slabs: int = 10) -> list[Shape]:
-    """A container: a bottom disc and `slabs` wall boxes on a ring, frame at the bottom centre."""
+    """A container: a bottom disc and `slabs` wall boxes on a ring, frame at the bottom centre.
+
+    The wall slabs start half way up the disc: only the disc touches what the container
+    stands on (one contact manifold instead of one per slab, most of a resting cup's
+    physics cost), and there is no gap between the disc and the wall."""
     shapes = [cylinder(radius, wall * 2, (0.0, 0.0, wall))]
     chord = 2 * radius * math.tan(math.pi / slabs) + wall
     for i in range(slabs):
         angle = 2 * math.pi * i / slabs
         r = radius - wall / 2
-        shapes.append(box((wall, chord, height), (r * math.cos(angle), r * math.sin(angle), height / 2), angle))
+        shapes.append(box((wall, chord, height - wall), (r * math.cos(angle), r * math.sin(angle),
+                                                          (height + wall) / 2), angle))
     return shapes
 
 
 def plate(radius: float, height: float, wall: float, slabs: int = 12) -> list[Shape]:
-    """A plate: a thin disc with a low rim of `slabs` boxes."""
+    """A plate: a thin disc with a low rim of `slabs` boxes, the rim starting half way up
+    the disc so that only the disc touches what the plate stands on (as in `open_cylinder`)."""
     shapes = [cylinder(radius - wall, wall, (0.0, 0.0, wall / 2))]
     chord = 2 * radius * math.tan(math.pi / slabs) + wall / 2
     for i in range(slabs):
         angle = 2 * math.pi * i / slabs
         r = radius - wall / 2
-        shapes.append(box((wall, chord, height), (r * math.cos(angle), r * math.sin(angle), height / 2), angle))
+        shapes.append(box((wall, chord, height - wall / 2), (r * math.cos(angle), r * math.sin(angle),
+                                                              (height + wall / 2) / 2), angle))
     return shapes
 
 

@@ -50,6 +50,7 @@ class Tolerances:
     touch_depth: float
     held_depth: float
     pressed_down: float
+    carry_clearance: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -283,6 +284,10 @@ class Query:
         self.held_solids = scene.solids(held) if held is not None else []
         self.held_objects = [fcl.CollisionObject(s.geometry, fcl.Transform()) for s in self.held_solids]
         self.carried = _manager(self.held_objects)
+        self.held_grown = ([fcl.CollisionObject(s.geometry, fcl.Transform())
+                            for s in solids_of(scene.client, held, -1, tolerances.carry_clearance)]
+                           if held is not None and tolerances.carry_clearance > 0 else [])
+        self.carried_grown = _manager(self.held_grown)
 
     def arm_colliding(self, arm: ArmSolids) -> bool:
         """Whether the placed arm comes within the margin of fixed things or sinks too deep
@@ -316,6 +321,22 @@ class Query:
             if data.done:
                 return True
         return False
+
+
+    def clear_of_loose(self, arm: ArmSolids, carried: LinkPose | None) -> bool:
+        """Whether the placed arm touches no loose thing (other than the touched ones) and
+        what it holds, its inertial frame at `carried`, keeps `carry_clearance` from them:
+        the stricter test a planned motion is tried with first, because a path that grazes
+        a cup or a package in the plan knocks it over when the arm lags or the held thing
+        swings on the way."""
+        if collide(self.loose, arm.grown):
+            return False
+        if carried is None or not self.held_grown:
+            return True
+        for obj, solid in zip(self.held_grown, self.held_solids):
+            put(obj, compose(carried, solid.local))
+        self.carried_grown.update()
+        return not collide(self.loose, self.carried_grown)
 
 
 def clearance(scene: Scene, arm: ArmSolids, margin: float) -> float:

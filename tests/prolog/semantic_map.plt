@@ -93,6 +93,15 @@ test(message_names_file_and_entry, [nondet, true(sub_atom(Msg, _, _, _, 'missing
     message_to_codes(E, Msg),
     sub_atom(Msg, _, _, _, F).
 
+test(the_executive_loads_the_map_of_the_simulators_world, [nondet, cleanup(semantic_map_load('models/kitchen.json'))]) :-
+    bad_world('{"room": {"size": [5, 4]}, "furniture": [{"name": "t", "type": "table", "pose": [1, 2, 0], "size": [1, 1, 0.7]}]}', F),
+    executive:executive_world(F),
+    semantic_map_file(F),
+    furniture(t, table),
+    \+ furniture(cupboard, _),
+    executive:executive_world("models/kitchen.json"),
+    furniture(cupboard, cupboard).
+
 message_to_codes(E, Msg) :-
     message_to_codes(E, [], Codes),
     atom_codes(Msg, Codes).

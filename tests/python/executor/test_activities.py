@@ -1,7 +1,10 @@
 """The paper's activities, run by the executive in the real simulator (a few minutes each)."""
 from __future__ import annotations
 
+import json
 import math
+import shutil
+from pathlib import Path
 
 import pytest
 
@@ -10,6 +13,7 @@ from executor.executive import Executive
 from executor.trace import Trace
 from ground_truth import pose
 from sim import FaultProfile, Sim
+from sim.world import MODELS
 from sim.verification import goal_verdict, held_things, open_containers
 
 # Alice sits at seat_south: the middle of the table's south edge is (2.5, 0.75); she faces
@@ -74,8 +78,24 @@ def test_the_table_is_set_for_two_by_the_transformed_plan(kb):
         sim.close()
 
 
-def test_pasta_is_boiled_and_drained_in_the_colander(kb):
-    sim = Sim(seed=1, faults=FaultProfile.none())
+@pytest.fixture()
+def quick_kitchen(tmp_path: Path) -> Path:
+    """The kitchen with a hot plate four times as strong and pasta that cooks in 90 s
+    instead of 480: the same plan and physics in about a third of the simulated time
+    (the heating and the stirring while the pasta cooks are most of it). `make evaluate`
+    and `chores run boil_pasta` boil in the real kitchen."""
+    world = json.loads((MODELS / "kitchen.json").read_text())
+    for part in world["furniture"]:
+        if part["type"] == "hot_plate":
+            part["power_w"] *= 4
+    world["processes"]["pasta_cook_s"] = 90.0
+    (tmp_path / "kitchen.json").write_text(json.dumps(world))
+    shutil.copy(MODELS / "objects.json", tmp_path / "objects.json")
+    return tmp_path / "kitchen.json"
+
+
+def test_pasta_is_boiled_and_drained_in_the_colander(kb, quick_kitchen):
+    sim = Sim(quick_kitchen, seed=1, faults=FaultProfile.none())
     try:
         result = Executive(sim, kb, Trace()).run("boil_pasta", 1, time_limit=2400)
         assert result.success, result.failure
