@@ -18,7 +18,7 @@ import numpy as np
 import pybullet as p
 
 from . import b21_model as model
-from .collision_world import ArmSolids, Query, Scene, Tolerances, clearance, compose
+from .collision_world import ArmSolids, Query, RobotBody, Scene, Tolerances, clearance, compose
 from .goals import GoalError
 from .planner import rrt_connect
 from .robot_model import ARMS, GRASP_OFFSET, RobotModel
@@ -115,6 +115,7 @@ class ArmKinematics:
         self.rest = [0.0] * len(robot.movable)
         self.ranges = [u - lo for lo, u in zip(robot.lower, robot.upper)]
         self.scene = Scene(robot.client, robot.body)
+        self.body = RobotBody(robot.client, robot.body, robot.path)
         self.solids = {arm: ArmSolids(robot.client, robot.body, robot.path, robot.link_index, robot.arms[arm].links,
                                       robot.arms[arm].fingers, TOLERANCES) for arm in ARMS}
         self._query: Query | None = None
@@ -129,7 +130,8 @@ class ArmKinematics:
         touched = frozenset(self.hands.touching_bodies(arm) | ({grasp.body} if grasp is not None and held is None else set()))
         last = self._query
         if last is None or (last.version, last.held, last.touched_bodies) != (self.scene.version, held, touched):
-            self._query = Query(self.scene, held, touched, TOLERANCES)
+            self._query = Query(self.scene, held, touched, TOLERANCES, self.body.manager)
+        self.body.place()
         return self._query
 
     def _solve_once(self, arm: str, position: Sequence[float], orientation: Sequence[float],

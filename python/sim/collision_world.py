@@ -271,12 +271,35 @@ class ArmSolids:
         return None if wrist is None else LinkPose(states[wrist][4], states[wrist][5])
 
 
-class Query:
-    """The scene as one arm query sees it: the held body apart, the touched bodies apart."""
+class RobotBody:
+    """The solids of the robot's base link (base, torso, mast), read from its URDF: a
+    thing held in a hand collides with them under physics (the arms themselves do not:
+    the robot is simulated without self-collision)."""
 
-    def __init__(self, scene: Scene, held: int | None, touched: frozenset[int], tolerances: Tolerances) -> None:
+    def __init__(self, client: int, robot: int, urdf: Path, base_link: str = "base_link") -> None:
+        self.client, self.robot = client, robot
+        self.solids = urdf_solids(urdf, {base_link: -1})
+        self.objects = [fcl.CollisionObject(s.geometry, fcl.Transform()) for s in self.solids]
+        self.manager = _manager(self.objects)
+
+    def place(self) -> fcl.DynamicAABBTreeCollisionManager:
+        """The solids where the base stands now."""
+        base = LinkPose(*p.getBasePositionAndOrientation(self.robot, physicsClientId=self.client))
+        for solid, obj in zip(self.solids, self.objects):
+            put(obj, compose(base, solid.local))
+        self.manager.update()
+        return self.manager
+
+
+class Query:
+    """The scene as one arm query sees it: the held body apart, the touched bodies apart,
+    and the robot's own base, which what the hand holds must not sink into either."""
+
+    def __init__(self, scene: Scene, held: int | None, touched: frozenset[int], tolerances: Tolerances,
+                 body: fcl.DynamicAABBTreeCollisionManager | None = None) -> None:
         self.version, self.held, self.touched_bodies = scene.version, held, touched
         self.tolerances = tolerances
+        self.body = body
         others = sorted(set(scene.bodies) - {held} - set(touched))
         self.fixed = _manager(scene.objects(b for b in others if scene.bodies[b].fixed))
         self.loose = _manager(scene.objects(b for b in others if not scene.bodies[b].fixed))
@@ -315,7 +338,7 @@ class Query:
                                 for c in result.contacts)
             return data.done
 
-        for manager in (self.fixed, self.loose, self.touched):
+        for manager in (self.fixed, self.loose, self.touched, *([self.body] if self.body is not None else [])):
             data = fcl.CollisionData()
             manager.collide(self.carried, data, sinking)
             if data.done:

@@ -39,7 +39,7 @@ def test_closed_door_hides_cups(sim):
     p.resetJointState(part.body, part.joint, 1.8, physicsClientId=sim.client)
     seen = sim.perceive()
     cups = [x for x in seen if x.type == "cup" and x.pose.x > 4.0]
-    assert {c.properties["colour"] for c in cups} == {"red", "blue"}
+    assert sorted(c.properties["colour"] for c in cups) == ["blue", "green", "red", "white"]
     assert all(c.name is None for c in cups)
     assert all(math.dist(c.pose[:2], (4.3, 3.755)) < 0.25 for c in cups)
 

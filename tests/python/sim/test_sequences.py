@@ -137,8 +137,8 @@ def test_close_cupboard_door_by_handle(sim):
 
 def take_cup_from_shelf(sim: Sim) -> None:
     """cup_red from the open cupboard into the right hand's carry pose."""
-    # cup_red: cupboard offset (0, -0.14) on the board at 0.9 -> (4.16, 3.755); side grasp at z 0.9 + 0.05
-    cup = (4.16, 3.755, 0.95)
+    # cup_red: cupboard offset (0, -0.195) on the board at 0.9 -> (4.105, 3.755); side grasp at z 0.9 + 0.05
+    cup = (4.105, 3.755, 0.95)
     ok(run(sim, "base_navigate", {"x": cup[0] - SHOULDER, "y": 3.53 - 0.43, "yaw": FACING}))
     gripper(sim, "right", 0.1)
     ok(run(sim, "arm_pose", side("right", [cup[0], cup[1] - 0.12, cup[2]])))
@@ -166,7 +166,7 @@ def test_cup_from_cupboard_shelf_to_table(sim):
     ok(run(sim, "camera", {"pan": 0.0, "tilt": 0.55}))
     # the cupboard spans x 4.0-4.6; the open shelf beside it (x 3.36-3.96) is in view too
     seen = [x for x in sim.perceive() if x.type in ("cup", "plate") and 4.0 < x.pose[0] < 4.6]
-    assert sorted(x.type for x in seen) == ["cup", "cup", "plate", "plate"]
+    assert sorted(x.type for x in seen) == ["cup", "cup", "cup", "cup", "plate", "plate"]
     take_cup_from_shelf(sim)
     cup_to_table(sim)
 
