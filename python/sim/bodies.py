@@ -152,9 +152,10 @@ def open_cylinder(radius: float, height: float, wall: float, slabs: int = 10) ->
 
 
 def plate(radius: float, height: float, wall: float, slabs: int = 12) -> list[Shape]:
-    """A plate: a thin disc with a low rim of `slabs` boxes, the rim starting half way up
-    the disc so that only the disc touches what the plate stands on (as in `open_cylinder`)."""
-    shapes = [cylinder(radius - wall, wall, (0.0, 0.0, wall / 2))]
+    """A plate: a thin disc of the plate's whole radius with a low rim of `slabs` boxes on
+    its edge, the rim starting half way up the disc so that only the disc touches what the
+    plate stands on (as in `open_cylinder`), and no finger closing on the rim gets under it."""
+    shapes = [cylinder(radius, wall, (0.0, 0.0, wall / 2))]
     chord = 2 * radius * math.tan(math.pi / slabs) + wall / 2
     for i in range(slabs):
         angle = 2 * math.pi * i / slabs
