@@ -20,7 +20,7 @@ import pybullet as p
 from . import b21_model as model
 from .collision_world import ArmSolids, Query, RobotBody, Scene, Tolerances, clearance, compose
 from .goals import GoalError
-from .planner import edge_free, rrt_connect
+from .planner import rrt_connect
 from .robot_model import ARMS, GRASP_OFFSET, RobotModel
 from .values import LinkPose
 
@@ -41,7 +41,6 @@ POSITION_TOLERANCE = 0.01
 TOLERANCES = Tolerances(margin=0.0, touch_depth=0.005, held_depth=0.002, pressed_down=-0.7, carry_clearance=0.03)
 CLEAR_ITERATIONS = 400
 STEP_JUMP = 0.4  # rad: the most a joint may turn between two steps of a straight path
-STRAIGHT_RESOLUTION = 0.05  # rad: how finely a straight path's steps are checked
 GOOD_CLEARANCE = 0.03
 SOLUTIONS_KEPT = 4096
 ANGLE_TOLERANCE = 0.1
@@ -277,33 +276,6 @@ class ArmKinematics:
             q = solution
             out.append(np.array(q))
         return out
-
-    def straight(self, arm: str, goal: Sequence[float], orientation: Callable[[float], Sequence[float]]
-                 ) -> list[np.ndarray] | None:
-        """Joint waypoints that carry the hand on a straight line from where it is to
-        `goal`, or None where the line leaves the arm's reach or any configuration on it
-        is not clear of loose things and collision-free (`config_valid(clear=True)`).
-        A planned motion takes this where it can: a short, predictable path, where a
-        sampled one may swing the hand and what it holds through the shelf beside it.
-        Joints are restored."""
-        robot = self.robot
-        arm_idx = robot.arms[arm]
-        saved = robot.joint_positions(arm_idx.joints)
-        velocities = robot.joint_velocities(arm_idx.joints)
-        try:
-            here = robot.grasp_pose(arm)
-            if orientation_error(here.orientation, orientation(0.0)) > ANGLE_TOLERANCE:
-                return None
-            leg = self.cartesian(arm, here.position, goal, orientation, saved)
-            if leg is None:
-                return None
-            path = [np.asarray(saved, float), *leg]
-            valid = self.config_valid(arm, clear=True)
-            if all(edge_free(a, b, valid, STRAIGHT_RESOLUTION) for a, b in zip(path, path[1:])):
-                return path
-            return None
-        finally:
-            robot.set_arm(arm, saved, velocities)
 
     def _near_solution(self, arm: str, position: Sequence[float], orientation: Sequence[float],
                        q: Sequence[float]) -> tuple[float, ...] | None:

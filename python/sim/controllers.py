@@ -122,8 +122,6 @@ class ArmGoal:
                                 point=point)
             waypoints += leg
             seed, here, here_yaw = tuple(leg[-1]), point, via_yaw
-        if planned and (line := kin.straight(arm, position, _turning(grasp, here_yaw, yaw))) is not None:
-            return cls(robot, arm, line, float(params.get("max_vel", 1.0)), planned)
         if planned:
             q = kin.solve(arm, position, grasp_orientation(grasp, yaw))
             if q is None:

@@ -29,7 +29,7 @@ def _coarse_to_fine(steps: int) -> tuple[int, ...]:
     return tuple(order)
 
 
-def edge_free(a: Config, b: Config, valid: Callable[[Config], bool], resolution: float) -> bool:
+def _edge_free(a: Config, b: Config, valid: Callable[[Config], bool], resolution: float) -> bool:
     steps = int(np.ceil(np.max(np.abs(b - a)) / resolution))
     return all(valid(a + (b - a) * (k / steps)) for k in _coarse_to_fine(steps))
 
@@ -62,7 +62,7 @@ def _extend(tree: _Tree, target: Config, valid: Callable[[Config], bool], step: 
     delta = target - q
     dist = float(np.max(np.abs(delta)))
     new = target if dist <= step else q + delta * (step / dist)
-    if not edge_free(q, new, valid, resolution):
+    if not _edge_free(q, new, valid, resolution):
         return "trapped", near
     index = tree.add(new, near)
     return ("reached" if dist <= step else "advanced"), index
@@ -84,7 +84,7 @@ def rrt_connect(start: Sequence[float], goal: Sequence[float], lower: Sequence[f
 
         def valid(q: Config) -> bool:
             return float(np.max(np.abs(q - qs))) <= ESCAPE or strict(q)
-    if edge_free(qs, qg, valid, resolution):
+    if _edge_free(qs, qg, valid, resolution):
         return [qs, qg]
     a, b = _Tree(qs), _Tree(qg)
     for _ in range(max_iterations):
@@ -114,6 +114,6 @@ def shortcut(path: list[Config], valid: Callable[[Config], bool], resolution: fl
         if len(path) <= 2:
             break
         i, j = sorted(rng.choice(len(path), size=2, replace=False))
-        if j - i > 1 and edge_free(path[i], path[j], valid, resolution):
+        if j - i > 1 and _edge_free(path[i], path[j], valid, resolution):
             path = path[:i + 1] + path[j:]
     return path
