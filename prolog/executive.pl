@@ -374,18 +374,17 @@ executive_reset :-
 %!  executive_world(+File) is det.
 %
 %   The semantic map is the one of the world file File (the one the simulator was built
-%   from): loaded unless it is the map already held.  A relative File is resolved
-%   against the project directory.
+%   from): loaded, unless File is the absolute name of the map already held.  A
+%   relative File is resolved against the project directory (semantic_map_load/1).
 %
 %   @error as semantic_map_load/1.
 
 executive_world(File0) :-
-    atom_string(File1, File0),
-    (   semantic_map_file(Current),
-        absolute_file_name(File1, File, [relative_to(Current)]),   % absolute stays absolute
-        File == Current
+    atom_string(File, File0),
+    (   is_absolute_file_name(File),
+        semantic_map_file(File)
     ->  true
-    ;   semantic_map_load(File1)
+    ;   semantic_map_load(File)
     ).
 
 %!  plan_dict(+Plan, -Dict) is det.

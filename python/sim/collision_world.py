@@ -17,7 +17,10 @@ to `touch_depth` into them (the shrunk solids), as its fingers may into what the
 when the query began, while its other links keep the margin from that; a held thing
 collides where it sinks more than `held_depth` into something.
 Bodies play their part for one query (`Query`): the held body is left out of the
-obstacles, the touched ones get their own broad phase.
+obstacles, the touched ones get their own broad phase, and the held body must not sink
+into the robot's own base and torso (`RobotBody`). A planned motion is first sought with
+the stricter test `Query.clear_of_loose`: the arm touching no loose thing, and the held
+body, grown by `carry_clearance`, touching none either.
 """
 from __future__ import annotations
 
@@ -344,7 +347,6 @@ class Query:
             if data.done:
                 return True
         return False
-
 
     def clear_of_loose(self, arm: ArmSolids, carried: LinkPose | None) -> bool:
         """Whether the placed arm touches no loose thing (other than the touched ones) and
