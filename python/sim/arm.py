@@ -311,9 +311,10 @@ class ArmKinematics:
             return True
         return clear and not query.clear_of_loose(self.solids[arm], carried)
 
-    def config_valid(self, arm: str, clear: bool = False) -> Callable[[np.ndarray], bool]:
-        """A validity test of arm configurations for the planner (restores nothing itself)."""
-        query = self.query(arm)
+    def config_valid(self, arm: str, clear: bool = False, query: Query | None = None) -> Callable[[np.ndarray], bool]:
+        """A validity test of arm configurations for the planner (restores nothing itself),
+        against `query` or the scene brought up to date now."""
+        query = query if query is not None else self.query(arm)
 
         def valid(q: np.ndarray) -> bool:
             self.robot.set_arm(arm, q)
@@ -328,13 +329,14 @@ class ArmKinematics:
         saved = robot.joint_positions(arm_idx.joints)
         velocities = robot.joint_velocities(arm_idx.joints)
         try:
-            clear = self.config_valid(arm, clear=True)
+            query = self.query(arm)
+            clear = self.config_valid(arm, clear=True, query=query)
             path = None
             if clear(np.asarray(saved, float)) and clear(np.asarray(goal, float)):
                 path = rrt_connect(saved, goal, arm_idx.lower, arm_idx.upper, clear, self.rng,
                                    max_iterations=CLEAR_ITERATIONS)
             return path if path is not None else rrt_connect(saved, goal, arm_idx.lower, arm_idx.upper,
-                                                             self.config_valid(arm), self.rng)
+                                                             self.config_valid(arm, query=query), self.rng)
         finally:
             robot.set_arm(arm, saved, velocities)
 

@@ -285,13 +285,12 @@ class RobotBody:
         self.objects = [fcl.CollisionObject(s.geometry, fcl.Transform()) for s in self.solids]
         self.manager = _manager(self.objects)
 
-    def place(self) -> fcl.DynamicAABBTreeCollisionManager:
-        """The solids where the base stands now."""
+    def place(self) -> None:
+        """Put the solids where the base stands now."""
         base = LinkPose(*p.getBasePositionAndOrientation(self.robot, physicsClientId=self.client))
         for solid, obj in zip(self.solids, self.objects):
             put(obj, compose(base, solid.local))
         self.manager.update()
-        return self.manager
 
 
 class Query:
