@@ -45,7 +45,7 @@ test(a_wide_place_is_looked_over_in_views, true(Pans-Narrow == [Left, Right]-[0.
     Pans = [Left, Right].
 
 test(no_search_behind_a_door_the_robot_cannot_open,
-     true(Places == [cupboard, open_shelf, table, worktop, drawer, drawer_2])) :-
+     true(Places == [cupboard, open_shelf, table, worktop, drawer, drawer_2, plate_shelf])) :-
     heuristics:designator_id(some(entity, [type(cup)]), D),
     findall(P, heuristics:search_place(D, P), Places).      % not the dishwasher
 

@@ -34,7 +34,7 @@ test(storage, nondet) :-
     storage_place(cup, cupboard),
     storage_place(fork, drawer).
 
-test(storage_in_several_places, Places == [cupboard, open_shelf]) :-
+test(storage_in_several_places, Places == [cupboard, open_shelf, plate_shelf]) :-
     findall(P, storage_place(plate, P), Places).
 
 test(seats_of_table, Seats == [seat_east, seat_north, seat_south, seat_west]) :-

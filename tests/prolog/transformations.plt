@@ -44,7 +44,9 @@ test(unknown_name_message,
 
 % --- reordered items
 
-test(reordered_matches_two_covers, Order == [alice-plate, alice-cup, bob-plate, bob-cup,
+% Plates are kept in one more place than cups (the plate shelf), so the plates of both
+% covers make one group, the cups another.
+test(reordered_matches_two_covers, Order == [alice-plate, bob-plate, alice-cup, bob-cup,
                                              alice-fork, bob-fork, alice-knife, bob-knife]) :-
     fresh,
     covers([alice, bob], Seq),
