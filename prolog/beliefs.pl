@@ -15,6 +15,8 @@
             objects_expected/2,         % +Seen, -Expected
             objects_unseen/1,           % +Objects
             object_stale/1,             % +Object
+            object_unreached/1,         % +Object
+            object_out_of_reach/1,      % ?Object
             part_state/3,               % ?Part, ?Key, ?Value
             container_open/1,           % ?Container
             robot_state_update/1,       % +Dict
@@ -46,7 +48,8 @@
 :- reexport(beliefs/objects,
             [ believed_object/1, believed_instance/2, must_be_object/1, object_type/2,
               object_pose/2, object_seen_at/2, object_location/2, objects_at/2,
-              object_moved/1, object_moved_at/2, object_stale/1, hand_holding/2,
+              object_moved/1, object_moved_at/2, object_stale/1, object_unreached/1,
+              object_out_of_reach/1, hand_holding/2,
               hand_free/1, belief_holding/2, belief_released/1, object_placed/3,
               objects_expected/2, objects_unseen/1
             ]).

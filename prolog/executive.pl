@@ -258,6 +258,7 @@ tellable(closing_deferred(_)).
 tellable(hands_checked).
 tellable(closing_done(_)).
 tellable(standing_pose_rejected(_)).
+tellable(entity_out_of_reach(_)).
 
 tell_fact(belief_holding(Hand, Entity)) :-
     heuristics:entity_object(Entity, Object),
@@ -288,6 +289,12 @@ tell_fact(entity_released(Entity0)) :-      % every hand that holds it (both for
     heuristics:designator_id(Entity0, Entity),
     (   designator_reference(Entity, Object)
     ->  forall(hand_holding(Hand, Object), belief_released(Hand))
+    ;   true
+    ).
+tell_fact(entity_out_of_reach(Entity0)) :-
+    heuristics:designator_id(Entity0, Entity),
+    (   designator_reference(Entity, Object)
+    ->  object_unreached(Object)
     ;   true
     ).
 tell_fact(object_moved(Entity0)) :-

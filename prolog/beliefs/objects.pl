@@ -10,6 +10,8 @@
             object_moved/1,             % +Object
             object_moved_at/2,          % ?Object, ?Time
             object_stale/1,             % +Object
+            object_out_of_reach/1,      % ?Object
+            object_unreached/1,         % +Object
             hand_holding/2,             % ?Hand, ?Object
             hand_free/1,                % ?Hand
             belief_holding/2,           % +Hand, +Object
@@ -61,6 +63,7 @@ looks at the neighbourhood of a percept only.  An object in a hand moves with it
     moved_/2,                       % Object, Time
     unseen_/2,                      % Object, Frames its place was seen empty in a row
     fallen_/1,                      % Object, once seen on the floor
+    unreached_/4,                   % Object, X, Y, Z where the hands failed to get it
     holding_/3.                     % Hand, Object, Grip
 
 :- multifile
@@ -465,6 +468,39 @@ object_stale(Object) :-
     belief_(Object, _, _, _, _, _, Seen),
     Seen =< Moved.
 
+%!  object_unreached(+Object) is det.
+%
+%   A failure says the hands could not get Object where it is believed now (no grip
+%   trajectory, no standing pose, the arm stopped short): it is out of reach until it
+%   is believed elsewhere.
+%
+%   @error existence_error(object, Object) if Object is not believed.
+
+object_unreached(Object) :-
+    must_be_object(Object),
+    belief_(Object, _, X, Y, Z, _, _),
+    retractall(unreached_(Object, _, _, _)),
+    assertz(unreached_(Object, X, Y, Z)).
+:- det(object_unreached/1).
+
+%!  object_out_of_reach(?Object) is nondet.
+%
+%   The hands failed to get Object (object_unreached/1), and it is believed within
+%   out_of_reach_radius/1 of where it was then.
+
+object_out_of_reach(Object) :-
+    unreached_(Object, X0, Y0, Z0),
+    belief_(Object, _, X, Y, Z, _, _),
+    out_of_reach_radius(R),
+    (X - X0)**2 + (Y - Y0)**2 + (Z - Z0)**2 =< R*R.
+
+%!  out_of_reach_radius(-Metres) is det.
+%
+%   A thing that failed to be got and is believed no further than this from where it
+%   was is still out of reach.
+
+out_of_reach_radius(0.03).
+
 % ---------------------------------------------------------------- hands
 
 %!  hand_holding(?Hand, ?Object) is nondet.
@@ -566,6 +602,6 @@ object_beliefs_reset :-
             [ belief_(_, _, _, _, _, _, _), belief_property_(_, _, _),
               class_member_(_, _), cell_(_, _), place_(_, _), at_member_(_, _),
               name_counter_(_, _), moved_(_, _), unseen_(_, _), fallen_(_),
-              holding_(_, _, _)
+              unreached_(_, _, _, _), holding_(_, _, _)
             ]).
 :- det(object_beliefs_reset/0).

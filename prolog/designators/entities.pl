@@ -18,7 +18,7 @@
                                   supporting_surface/3, seat/3, person_seat/2]).
 :- use_module('../beliefs', [believed_instance/2, believed_object/1, object_type/2,
                              object_pose/2, object_location/2, objects_at/2,
-                             object_stale/1, hand_holding/2]).
+                             object_stale/1, object_out_of_reach/1, hand_holding/2]).
 
 /** <module> Entity designators: which objects and pieces of furniture fit a description
 
@@ -45,7 +45,8 @@ Properties (an entity satisfies all of them):
 
 Candidates come from an index chosen by the properties (type, place, hand, name), most
 recently perceived first; believed objects that were said to have moved and were not
-perceived since are left out.  Furniture and devices of the semantic map are entities
+perceived since are left out, and those the hands failed to get where they are
+(object_out_of_reach/1) come after all others.  Furniture and devices of the semantic map are entities
 too, after the believed objects.
 
     ?- entity_solution([type(table)], T).
@@ -65,6 +66,15 @@ near_radius(1.0).
 %   @error existence_error/2 for unknown names in Properties.
 
 entity_solution(Props, Entity) :-
+    (   object_out_of_reach(_)
+    ->  findall(E, entity_solution_(Props, E), All),
+        partition(object_out_of_reach, All, Far, Near),
+        append(Near, Far, Ordered),
+        member(Entity, Ordered)
+    ;   entity_solution_(Props, Entity)
+    ).
+
+entity_solution_(Props, Entity) :-
     (   select(matches(preferred_entities(Person)), Props, Rest)
     ->  must_be_person(Person),
         findall(E, ordered_solution(Rest, E), All),

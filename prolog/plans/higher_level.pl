@@ -82,9 +82,11 @@ plans:plan(entity_picked_up(Entity0, Requested),
                                retry(seq([achieve(arms_idle), achieve(robot_backed_off(0.15))]))),
                       % no trajectory reaches the entity where it is believed, or the
                       % gripped entity cannot be lifted out: let go of it, take the arm
-                      % back, look again
+                      % back, look again, and take another thing that fits the
+                      % designator, if there is one, before this one again
                       recovery(location_unreachable, 2,
-                               retry(seq([ tell(hands_checked), tell(entity_released(Entity)),
+                               retry(seq([ tell(entity_out_of_reach(Entity)),
+                                           tell(hands_checked), tell(entity_released(Entity)),
                                            achieve(empty_grippers_opened),
                                            tell(object_moved(Entity)), achieve(arms_idle),
                                            achieve(entity_perceived(Entity)) ]))) ],

@@ -35,10 +35,12 @@ POSITION_TOLERANCE = 0.01
 # everything, but it did not see things at rest while the robot rested too, and the plans
 # were made with it: with an 8 mm margin here the cupboard path of a wet gripper finds no
 # hand for its cup.
-# A planned motion is first sought with the arm touching no loose thing and what it holds
-# keeping carry_clearance from them (see Query.clear_of_loose), and only where there is
-# no such path with the tolerances above.
-TOLERANCES = Tolerances(margin=0.0, touch_depth=0.005, held_depth=0.002, pressed_down=-0.7, carry_clearance=0.03)
+# A planned motion is first sought with the arm keeping arm_clearance from loose things
+# (an edge is checked every 0.025 rad, which moves the hand up to about 2 cm) and what
+# it holds keeping carry_clearance from them (see Query.clear_of_loose), and only where
+# there is no such path with the tolerances above.
+TOLERANCES = Tolerances(margin=0.0, touch_depth=0.005, held_depth=0.002, pressed_down=-0.7, carry_clearance=0.03,
+                        arm_clearance=0.02)
 CLEAR_ITERATIONS = 400
 STEP_JUMP = 0.4  # rad: the most a joint may turn between two steps of a straight path
 GOOD_CLEARANCE = 0.03
@@ -201,15 +203,17 @@ class ArmKinematics:
 
     def solve(self, arm: str, position: Sequence[float], orientation: Sequence[float],
               seed: Sequence[float] | None = None, collision_free: bool = True,
-              randoms: int = 3) -> tuple[float, ...] | None:
+              randoms: int = 3, fingers_free: bool = False) -> tuple[float, ...] | None:
         """Joint angles that put the grasp frame at the pose, or None; joints are restored.
 
         Without collision checking, the solution nearest `seed` (or the current angles).
         With it, IK starts from the seed, from preset arm shapes (elbow out, in, down) and
         from a few random angles; of the accurate, collision-free solutions the one with
         the most clearance from the furniture wins, or the first (nearest the seed) with
-        GOOD_CLEARANCE. A collision-free answer is kept for the same question until the
-        scene changes.
+        GOOD_CLEARANCE. With `fingers_free` (a grip point: the fingers close on what is
+        there, whatever they touch) only the arm's other links are checked, against the
+        fixed things, and the first such solution wins. A collision-free answer is kept for
+        the same question until the scene changes.
         """
         robot = self.robot
         arm_idx = robot.arms[arm]
@@ -223,14 +227,22 @@ class ArmKinematics:
             # The random starts are drawn whether or not the answer is kept, so that a kept
             # answer leaves the random numbers of everything after it as they were.
             randomised = [tuple(self.rng.uniform(arm_idx.lower, arm_idx.upper)) for _ in range(randoms)]
-            key = (self._question(arm, first, query), tuple(position), tuple(orientation), randoms)
+            key = (self._question(arm, first, query), tuple(position), tuple(orientation), randoms, fingers_free)
             if key in self._solutions:
                 return self._solutions[key]
             starts = [first, *self._elbow_seeds(arm, position, orientation), *SEEDS, *randomised]
             best, best_clearance = None, -1.0
             for start in starts:
                 q = self._converge(arm, start, position, orientation)
-                if q is None or self._colliding(arm, query):
+                if q is None:
+                    continue
+                if fingers_free:
+                    self.solids[arm].place()
+                    if query.links_colliding(self.solids[arm]):
+                        continue
+                    best = q
+                    break
+                if self._colliding(arm, query):
                     continue
                 clear = clearance(self.scene, self.solids[arm], TOLERANCES.margin)
                 if clear > best_clearance + 1e-3:

@@ -19,8 +19,8 @@ collides where it sinks more than `held_depth` into something.
 Bodies play their part for one query (`Query`): the held body is left out of the
 obstacles, the touched ones get their own broad phase, and the held body must not sink
 into the robot's own base and torso (`RobotBody`). A planned motion is first sought with
-the stricter test `Query.clear_of_loose`: the arm touching no loose thing, and the held
-body, grown by `carry_clearance`, touching none either.
+the stricter test `Query.clear_of_loose`: the arm keeping `arm_clearance` from every loose
+thing, and the held body, grown by `carry_clearance`, touching none either.
 """
 from __future__ import annotations
 
@@ -54,6 +54,7 @@ class Tolerances:
     held_depth: float
     pressed_down: float
     carry_clearance: float = 0.0
+    arm_clearance: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -242,9 +243,9 @@ class Scene:
 
 
 class ArmSolids:
-    """The solids of one arm's links, read from the robot's URDF, grown by the margin and
-    shrunk by the touch depth; `place()` puts them where the (teleported) joints put the
-    links."""
+    """The solids of one arm's links, read from the robot's URDF, grown by the margin,
+    shrunk by the touch depth and grown by the arm clearance (`clear`); `place()` puts them
+    where the (teleported) joints put the links."""
 
     def __init__(self, client: int, robot: int, urdf: Path, names: Mapping[str, int], links: Iterable[int],
                  fingers: Iterable[int], tolerances: Tolerances) -> None:
@@ -252,13 +253,16 @@ class ArmSolids:
         arm, fingers = set(links), set(fingers)
         named = {name: link for name, link in names.items() if link in arm}
         grown, shrunk = urdf_solids(urdf, named, tolerances.margin), urdf_solids(urdf, named, -tolerances.touch_depth)
-        self.solids = grown + shrunk
+        clear = urdf_solids(urdf, named, tolerances.arm_clearance)
+        self.solids = grown + shrunk + clear
         self.links = tuple(sorted({s.link for s in self.solids}))
         self.objects = [fcl.CollisionObject(s.geometry, fcl.Transform()) for s in self.solids]
-        self.grown = _manager(self.objects[:len(grown)])
-        self.shrunk = _manager(self.objects[len(grown):])
+        n, m = len(grown), len(grown) + len(shrunk)
+        self.grown = _manager(self.objects[:n])
+        self.shrunk = _manager(self.objects[n:m])
+        self.clear = _manager(self.objects[m:])
         self.palm = _manager(o for s, o in zip(grown, self.objects) if s.link not in fingers)
-        self.fingertips = _manager(o for s, o in zip(shrunk, self.objects[len(grown):]) if s.link in fingers)
+        self.fingertips = _manager(o for s, o in zip(shrunk, self.objects[n:m]) if s.link in fingers)
 
     def place(self, wrist: int | None = None) -> LinkPose | None:
         """Move the solids to where the teleported joints put the links; with `wrist`, that
@@ -269,7 +273,7 @@ class ArmSolids:
         for solid, obj in zip(self.solids, self.objects):
             state = states[solid.link]
             put(obj, LinkPose(*p.multiplyTransforms(state[4], state[5], *solid.local)))
-        for manager in (self.grown, self.shrunk, self.palm, self.fingertips):
+        for manager in (self.grown, self.shrunk, self.clear, self.palm, self.fingertips):
             manager.update()
         return None if wrist is None else LinkPose(states[wrist][4], states[wrist][5])
 
@@ -321,6 +325,11 @@ class Query:
         return (collide(self.fixed, arm.grown) or collide(self.loose, arm.shrunk)
                 or bool(self.touched_bodies) and (collide(self.touched, arm.palm) or collide(self.touched, arm.fingertips)))
 
+    def links_colliding(self, arm: ArmSolids) -> bool:
+        """Whether the placed arm's links other than its fingers come within the margin of
+        fixed things (the test of a grip point, where the fingers close on what is there)."""
+        return collide(self.fixed, arm.palm)
+
     def held_colliding(self, carried: LinkPose) -> bool:
         """Whether the held body, its inertial frame placed at `carried`, sinks too deep
         into anything."""
@@ -348,12 +357,13 @@ class Query:
         return False
 
     def clear_of_loose(self, arm: ArmSolids, carried: LinkPose | None) -> bool:
-        """Whether the placed arm touches no loose thing (other than the touched ones) and
-        what it holds, its inertial frame at `carried`, keeps `carry_clearance` from them:
-        the stricter test a planned motion is tried with first, because a path that grazes
-        a cup or a package in the plan knocks it over when the arm lags or the held thing
-        swings on the way."""
-        if collide(self.loose, arm.grown):
+        """Whether the placed arm keeps `arm_clearance` from every loose thing (other than
+        the touched ones) and what it holds, its inertial frame at `carried`, keeps
+        `carry_clearance` from them: the stricter test a planned motion is tried with first,
+        because a path that grazes a cup or a package in the plan knocks it over when the
+        arm lags, when an edge between two checked configurations cuts a corner, or when
+        the held thing swings on the way."""
+        if collide(self.loose, arm.clear):
             return False
         if carried is None or not self.held_grown:
             return True

@@ -53,8 +53,10 @@ class GeometryOracle:
     @_timed
     def within_reach(self, arm: str, x: float, y: float, z: float, grasp: str = "top") -> bool:
         """Whether the arm can put its grasp frame at (x, y, z) from the current base pose
-        if the hand may touch what is there (a grip point: the hand closes on it)."""
-        return self._solvable(arm, (x, y, z), grasp, collision_free=False)
+        if the fingers may touch what is there (a grip point: the hand closes on it), with
+        the arm's other links clear of the furniture (a forearm against a cupboard's side
+        wall stops the hand short of the grip)."""
+        return self._solvable(arm, (x, y, z), grasp, collision_free=True, fingers_free=True)
 
     @_timed
     def reachable_from(self, arm: str, base_x: float, base_y: float, base_yaw: float,
@@ -68,12 +70,14 @@ class GeometryOracle:
         """Whether a grip point is within reach with the base at (base_x, base_y, base_yaw)."""
         return self._from_base((base_x, base_y, base_yaw), lambda: self.within_reach(arm, x, y, z, grasp))
 
-    def _solvable(self, arm: str, point: tuple[float, float, float], grasp: str, collision_free: bool) -> bool:
+    def _solvable(self, arm: str, point: tuple[float, float, float], grasp: str, collision_free: bool,
+                  fingers_free: bool = False) -> bool:
         robot = self.sim.robot
         if arm not in ("left", "right") or grasp not in ("top", "side"):
             return False
         yaw = robot.base_pose().yaw
-        q = robot.kinematics.solve(arm, list(point), grasp_orientation(grasp, yaw), collision_free=collision_free)
+        q = robot.kinematics.solve(arm, list(point), grasp_orientation(grasp, yaw), collision_free=collision_free,
+                                   fingers_free=fingers_free)
         return q is not None
 
     def _from_base(self, base: tuple[float, float, float], question: Callable[[], bool]) -> bool:

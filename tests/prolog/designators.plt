@@ -83,6 +83,19 @@ test(stale_object_left_out, all(C == [cup_2])) :-
     object_moved(cup_1),
     designator_solution(some(entity, [type(cup), status(clean)]), C).
 
+test(out_of_reach_object_comes_last, all(C == [cup_1, cup_2])) :-
+    kitchen,
+    object_unreached(cup_2),
+    designator_solution(some(entity, [type(cup), status(clean)]), C).
+
+test(out_of_reach_until_believed_elsewhere, all(C == [cup_2, cup_1])) :-
+    kitchen,
+    object_unreached(cup_2),
+    percept(cup, [4.3, 3.87, 0.95, 0.0], _{colour: blue, status: clean}, P),
+    belief_percepts([P], 2.0, _),            % seen 6 cm along the board
+    \+ object_out_of_reach(cup_2),
+    designator_solution(some(entity, [type(cup), status(clean)]), C).
+
 % ---------------------------------------------------------------- identity
 
 test(bind_and_reference, R == cup_2) :-

@@ -129,3 +129,35 @@ def test_fingers_may_press_into_what_they_touched_but_only_so_deep(client):
     assert pressed(0.008, touched=True) is True
     assert pressed(0.001, touched=False) is True     # any touch of a fixed thing not touched before
     assert pressed(-0.002, touched=False) is False
+
+
+def test_a_planned_motion_first_keeps_the_arm_clearance_from_loose_things(client):
+    """The stricter test of a planned motion: a loose thing a centimetre from a finger is
+    no collision, but it is not clear; three centimetres away it is."""
+    robot = RobotModel(client, str(MODELS / "b21.urdf"), (0.0, 0.0, 0.0))
+    arm = robot.arms["left"]
+    robot.set_arm("left", (0.0, 0.0, 0.0, 1.2, 0.0, 0.0, 0.0))
+    solids = ArmSolids(client, robot.body, robot.path, robot.link_index, arm.links, arm.fingers, TOLERANCES)
+    finger = arm.fingers[0]
+    [shape] = p.getCollisionShapeData(robot.body, finger, physicsClientId=client)
+    state = p.getLinkState(robot.body, finger, computeForwardKinematics=True, physicsClientId=client)
+    centre = compose(LinkPose(state[0], state[1]), LinkPose(shape[5], shape[6]))
+    side = np.array(p.getMatrixFromQuaternion(centre.orientation)).reshape(3, 3)[:, 1]
+    builder = BodyBuilder(client)
+
+    def checks(gap: float) -> tuple[bool, bool]:
+        position = np.array(centre.position) + side * (shape[3][1] / 2 + 0.01 + gap)
+        block = builder.build(tuple(position), 0.0, [box((0.02, 0.02, 0.02), (0.0, 0.0, 0.0))], mass=0.2)
+        p.resetBasePositionAndOrientation(block, position, state[1], physicsClientId=client)
+        scene = Scene(client, robot.body)
+        scene.sync(frozenset())
+        solids.place()
+        query = Query(scene, None, frozenset(), TOLERANCES)
+        out = query.arm_colliding(solids), query.clear_of_loose(solids, None)
+        p.removeBody(block, physicsClientId=client)
+        return out
+
+    assert TOLERANCES.arm_clearance >= 0.015
+    assert checks(0.01) == (False, False)
+    assert checks(TOLERANCES.arm_clearance + 0.01) == (False, True)
+    assert checks(-0.008)[0] is True                 # 8 mm into it: deeper than a brush
