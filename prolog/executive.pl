@@ -11,6 +11,7 @@
             executive_goal/3,           % +Name, +Options, -GoalText
             executive_reset/0,
             executive_world/1,          % +WorldFile
+            executive_load/1,           % +File
             executive_query/3,          % +QueryText, +Limit, -Solutions
             term_text/2,                % +Term, -Text
             plan_dict/2,                % +PlanTerm, -Dict
@@ -25,6 +26,7 @@
 :- use_module(plans).
 :- use_module(recovery).
 :- use_module(goal_inputs, [goal_inputs_check/1]).
+:- use_module(user_files, [user_file_load/1]).
 :- use_module(heuristics).
 :- use_module(designators).
 :- use_module(beliefs).
@@ -377,6 +379,16 @@ executive_reset :-
     retractall(heuristics:grip_record(_, _, _, _)),
     retractall(heuristics:closing_deferred(_)),
     retractall(heuristics:standing_pose_rejected(_, _)).
+
+%!  executive_load(+File) is det.
+%
+%   A user's file of plans, heuristics, classes and recovery consulted into the
+%   knowledge base, and every plan checked (user_file_load/1, `--load FILE.pl`).
+%
+%   @error as user_file_load/1.
+
+executive_load(File) :-
+    user_file_load(File).
 
 %!  executive_world(+File) is det.
 %

@@ -14,6 +14,7 @@ ensure_swi_home()
 import janus_swi as janus  # noqa: E402  (must follow ensure_swi_home)
 
 KB_FILE = PROJECT_ROOT / "prolog" / "kb.pl"
+Q_LOAD = "executive:executive_load(F)"
 
 
 class KBError(Exception):
@@ -37,7 +38,9 @@ class KnowledgeBase:
 
     _loaded: set[Path] = set()
 
-    def __init__(self, files: tuple[Path, ...] = (KB_FILE,)) -> None:
+    def __init__(self, files: tuple[Path, ...] = (KB_FILE,), user_files: tuple[Path, ...] = ()) -> None:
+        """The project's files, then a user's files of plans, heuristics, classes and
+        recovery (``--load``), each checked with its file and line (KBError)."""
         # Called before each query (not within one): a caller that holds news the
         # knowledge base has not heard yet sends it here, so that every query sees it.
         self.before_query: Callable[[], None] | None = None
@@ -49,6 +52,11 @@ class KnowledgeBase:
                 except janus.PrologError as error:
                     raise _kb_error(error) from None
                 KnowledgeBase._loaded.add(file)
+        for file in user_files:
+            path = Path(file).resolve()
+            if path not in KnowledgeBase._loaded:
+                self.once(Q_LOAD, {"F": str(path)})
+                KnowledgeBase._loaded.add(path)
 
     def once(self, query: str, inputs: dict[str, Any] | None = None) -> dict[str, Any] | None:
         """First solution of ``query`` as a dict of its variables, or None if it fails."""

@@ -65,6 +65,7 @@ def build_parser() -> argparse.ArgumentParser:
     query = sub.add_parser("query", help="print a Prolog query's solutions as JSON")
     query.add_argument("query", help="a Prolog goal, e.g. 'subclass_of(cup, C)'")
     query.add_argument("--limit", type=positive_int, default=50)
+    _load_option(query)
 
     plan = sub.add_parser("plan", help="show the plans of a goal, or its subgoal hierarchy",
                           description="Print the slots of each plan of a goal (a name or a term), or "
@@ -79,7 +80,14 @@ def build_parser() -> argparse.ArgumentParser:
     plan.add_argument("--transform", default="default", metavar="NAME,...|default|none",
                       help="with --transformed: the transformation rules (default: the default set)")
     plan.add_argument("--out", type=Path, help="write to this file instead of standard output")
+    _load_option(plan)
     return parser
+
+
+def _load_option(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--load", type=Path, action="append", default=[], metavar="FILE.pl",
+                        help="consult a file of your own plans, heuristics, classes and recovery "
+                             "into the knowledge base first (repeatable)")
 
 
 def _run_options(parser: argparse.ArgumentParser, seed: bool = True) -> None:
@@ -94,6 +102,7 @@ def _run_options(parser: argparse.ArgumentParser, seed: bool = True) -> None:
     parser.add_argument("--transform", default="default", metavar="NAME,...|default|none",
                         help="plan transformation rules to apply: names separated by commas, "
                              "'default' (the default set, the default) or 'none'")
+    _load_option(parser)
 
 
 def goal_inputs(extra: list[str]) -> dict[str, str]:
@@ -136,7 +145,8 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 def _query(args: argparse.Namespace) -> int:
     from .bridge import KnowledgeBase
-    kb = KnowledgeBase()
+    from .commands import user_files
+    kb = KnowledgeBase(user_files=user_files(args))
     answer = kb.once("executive:executive_query(Q, L, S)", {"Q": args.query, "L": args.limit})
     solutions: list[Any] = answer["S"] if answer else []
     print(json.dumps(solutions, indent=2))

@@ -15,6 +15,15 @@ from typing import Any, Iterable, Iterator
 from .usage import UsageError
 
 
+def user_files(args: argparse.Namespace) -> tuple[Path, ...]:
+    """The files of ``--load``, each checked to exist, as absolute paths."""
+    files = tuple(Path(f).resolve() for f in getattr(args, "load", None) or ())
+    for given, file in zip(args.load or (), files):
+        if not file.is_file():
+            raise UsageError(f"--load {given}: no such file")
+    return files
+
+
 def run_settings(args: argparse.Namespace) -> Any:
     """The run settings of the options, with the files they name checked."""
     from .runs import RunSettings
@@ -23,7 +32,7 @@ def run_settings(args: argparse.Namespace) -> Any:
     if args.faults not in ("default", "none") and not Path(args.faults).is_file():
         raise UsageError(f"--faults {args.faults}: neither 'default', 'none' nor a JSON file")
     return RunSettings(world=args.world, faults=args.faults, time_limit=args.time_limit, gui=args.gui,
-                       transform=args.transform)
+                       transform=args.transform, load=user_files(args))
 
 
 def run_command(args: argparse.Namespace, inputs: dict[str, str]) -> int:
@@ -31,7 +40,7 @@ def run_command(args: argparse.Namespace, inputs: dict[str, str]) -> int:
     from .report import format_summary
     from .runs import goal_text, run_once, transformation_names
     settings = run_settings(args)
-    kb = KnowledgeBase()
+    kb = KnowledgeBase(user_files=settings.load)
     goal = goal_text(kb, args.goal, inputs)
     transformation_names(kb, settings.transform)
     result = run_once(kb, settings, goal, args.seed, args.trace)
@@ -94,7 +103,7 @@ def trials_command(args: argparse.Namespace, inputs: dict[str, str]) -> int:
         raise UsageError("--resume reads the trials done from --out FILE: give --out")
     seeds = parse_seeds(args.seeds)
     settings = run_settings(args)
-    kb = KnowledgeBase()
+    kb = KnowledgeBase(user_files=settings.load)
     goal = goal_text(kb, args.goal, inputs)
     transformation_names(kb, settings.transform)
     results = TrialsFile(args.out, goal) if args.out is not None else None
@@ -170,7 +179,7 @@ def _report_trials(args: argparse.Namespace, records: list[dict[str, Any]]) -> i
 def plan_command(args: argparse.Namespace) -> int:
     from .bridge import KnowledgeBase
     from .report import format_plans
-    kb = KnowledgeBase()
+    kb = KnowledgeBase(user_files=user_files(args))
     if args.transformed:
         if args.tree or args.format != "text":
             raise UsageError("--transformed prints the plan as it will run: leave out --tree and --format")

@@ -28,6 +28,7 @@ class RunSettings:
     time_limit: float = 1800.0    # simulated seconds
     gui: bool = False
     transform: str = "default"    # transformation rules: 'default', 'none' or NAME,NAME...
+    load: tuple[Path, ...] = ()   # a user's files of plans, heuristics, classes (--load)
 
 
 def transformation_names(kb: KnowledgeBase, selection: str) -> list[str]:

@@ -47,7 +47,7 @@ class TrialRunner:
 
     def __init__(self, config: TrialConfig) -> None:
         self.config = config
-        self.kb = KnowledgeBase()
+        self.kb = KnowledgeBase(user_files=config.settings.load)
 
     def run(self, seed: int) -> dict[str, Any]:
         """The record of the trial with ``seed``; a crash record if it raised."""
