@@ -12,7 +12,8 @@
             drop_reachable_from/4,      % +Object, +Hand, +Point, +Pose
             two_hand_drop/7,            % +Entity, +Point, -LeftApproach, -RightApproach, -Left, -Right, -Grasps
             retreat_position/4,         % +Hand, +Entity, -Position, -Grasp
-            release_opening/2           % +Entity, -Opening
+            release_opening/2,          % +Entity, -Opening
+            grip_opening/2              % +Entity, -Opening
           ]).
 :- use_module(library(apply), [maplist/3]).
 :- use_module(library(lists), [member/2]).
@@ -429,3 +430,14 @@ release_opening(Entity, Opening) :-
     heuristics:entity_object(Entity, Object),
     (   object_property(Object, size, [SX, SY|_]) -> W is min(SX, SY) ; W = 0.07 ),
     Opening is min(0.12, W + 0.02).
+
+%!  grip_opening(+Entity, -Opening) is det.
+%
+%   How wide to open the fingers before they go down or in to the entity: 4 cm wider
+%   than it, between 6 and 9 cm, so that the fingers of a hand gripping a fork or a knife
+%   keep clear of the next one in the drawer (8 cm apart).
+
+grip_opening(Entity, Opening) :-
+    heuristics:entity_object(Entity, Object),
+    (   object_property(Object, size, [SX, SY|_]) -> W is min(SX, SY) ; W = 0.07 ),
+    Opening is max(0.06, min(0.09, W + 0.04)).

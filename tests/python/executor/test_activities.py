@@ -53,8 +53,8 @@ def test_the_table_is_set_for_two_by_the_transformed_plan(kb):
         verdict = goal_verdict(sim, TWO)
         assert verdict is not None and verdict.holds, verdict
         assert open_containers(sim) == [] and held_things(sim) == []
-        things = {"plate": ("plate_red", "plate_red_2"), "fork": ("fork_1", "fork_2", "fork_3", "fork_4"),
-                  "knife": ("knife_1", "knife_2", "knife_3", "knife_4"), "cup": ("cup_red", "cup_red_2")}   # alice prefers red
+        things = {"plate": ("plate_red", "plate_red_2"), "fork": ("fork_1", "fork_2", "fork_3", "fork_4", "fork_5"),
+                  "knife": ("knife_1", "knife_2", "knife_3", "knife_4", "knife_5"), "cup": ("cup_red", "cup_red_2")}   # alice prefers red
         for kind, names in things.items():
             lateral, inward = ALICE_COVER[kind]
             target = (2.5 + lateral, 0.75 + inward)
