@@ -435,7 +435,7 @@ release_opening(Entity, Opening) :-
 %
 %   How wide to open the fingers before they go down or in to the entity: 4 cm wider
 %   than it, between 6 and 9 cm, so that the fingers of a hand gripping a fork or a knife
-%   keep clear of the next one in the drawer (8 cm apart).
+%   keep clear of the next one in the drawer (9 cm apart).
 
 grip_opening(Entity, Opening) :-
     heuristics:entity_object(Entity, Object),

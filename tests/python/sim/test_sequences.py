@@ -183,8 +183,8 @@ def test_fork_from_drawer_to_table(sim):
     gripper(sim, "right", 0.1)
     ok(run(sim, "arm_pose", side("right", [hx, hy - 0.3 - 0.1, hz], planned=False)))
     idle(sim, "right")
-    # fork_1: drawer offset (0.1, -0.16) -> (1.84, 3.53) closed, 0.3 nearer when open; top grasp 0.035 up
-    fork = (1.84, 3.53 - 0.3, 0.67 + 0.035)
+    # fork_1: drawer offset (0.1, -0.18) -> (1.82, 3.53) closed, 0.3 nearer when open; top grasp 0.035 up
+    fork = (1.82, 3.53 - 0.3, 0.67 + 0.035)
     ok(run(sim, "base_navigate", {"x": fork[0] - SHOULDER, "y": 2.65, "yaw": FACING}))
     gripper(sim, "right", 0.08)
     ok(run(sim, "arm_pose", top("right", [fork[0], fork[1], fork[2] + 0.12])))
