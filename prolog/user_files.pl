@@ -6,16 +6,17 @@
 
 /** <module> A user's own files of plans, heuristics, classes and recovery
 
-A user extends the library without editing it: a file of clauses for the multifile
-predicates of the knowledge base (`plans:plan/2`, `plans:holds/1`, `ontology:is_a/2`,
-`recovery:recovery_rule/...`, heuristics in a module of its own), loaded after the
-project's files, as `swipl prolog/kb.pl FILE.pl` does interactively.  `chores run`,
-`trials`, `plan` and `query` take it with `--load FILE.pl`.
+A user extends the library without editing it: a file of clauses for the open
+predicates of the knowledge base (plans with their recovery, `plans:plan/2`;
+`plans:holds/1`; classes and their properties, `ontology:is_a/2` and `ontology:has/3`;
+heuristics in a module of the file's own, named module-qualified in a plan's heuristics
+slot), loaded after the project's files, as `swipl prolog/kb.pl FILE.pl` does
+interactively.  `chores run`, `trials`, `plan` and `query` take it with `--load FILE.pl`.
 
     ?- user_file_load('my_plans.pl').
 
-A clause for a predicate of the knowledge base must say so in its file, as the
-project's own plan files do:
+A clause for a multifile predicate of the knowledge base must say so in its file, as
+the project's own plan files do:
 
     :- multifile plans:plan/2.
     plans:plan(cup_cleared(Cup), plan{ level: higher_level, ... }).
