@@ -312,8 +312,10 @@ check_slots(Slots) :-
            ->  true
            ;   domain_error(plan_slot, Key)
            )),
-    slot(Slots, level, Level),
-    must_be(oneof([basic_goal, basic_manipulation, higher_level, activity]), Level),
+    (   get_dict(level, Slots, Level)
+    ->  must_be(oneof([basic_goal, basic_manipulation, higher_level, activity]), Level)
+    ;   existence_error(plan_slot, level)
+    ),
     slot(Slots, prepare, Prepare),
     slot(Slots, cleanup, Cleanup),
     must_be(list, Prepare),
@@ -428,5 +430,7 @@ plan_problem(domain_error(recovery_for_declared_kind, K)) --> !,
     [ 'the recover slot declares ~q, but the recovery slot says nothing about it'-[K] ].
 plan_problem(domain_error(declared_kind_for_recovery, K)) --> !,
     [ 'a recovery for ~q, a kind the recover slot does not declare'-[K] ].
+plan_problem(existence_error(plan_slot, level)) --> !,
+    [ 'the plan has no level slot (one of basic_goal, basic_manipulation, higher_level, activity)' ].
 plan_problem(Formal) -->
     [ '~q'-[Formal] ].

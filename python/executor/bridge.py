@@ -55,7 +55,8 @@ class KnowledgeBase:
         for file in user_files:
             path = Path(file).resolve()
             if path not in KnowledgeBase._loaded:
-                self.once(Q_LOAD, {"F": str(path)})
+                if self.once(Q_LOAD, {"F": str(path)}) is None:
+                    raise KBError(f"{path}: the file loaded, but its plans do not pass plan_check")
                 KnowledgeBase._loaded.add(path)
 
     def once(self, query: str, inputs: dict[str, Any] | None = None) -> dict[str, Any] | None:

@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from .accounting import ended_by, failure_kinds, failure_summary
-from .bridge import KnowledgeBase
+from .bridge import KBError, KnowledgeBase
 from .conditions import FluentRegistry
 from .interpreter import Interpreter
 from .statistics import execution_statistics
@@ -192,7 +192,8 @@ class Executive:
         self.tick_seconds.clear()
         first_event = len(self.trace.events)
         started = self.sim.time
-        self.kb.once(Q_CHECK)
+        if not self.kb.holds(Q_CHECK):   # a bad clause raises with its file and line
+            raise KBError("plan_check failed without naming a clause")
         self.kb.once(Q_CONNECT, {"O": self.sim.geometry()})
         ctx = Context(trace=self.trace, make=self.interpreter, time=self.sim.time)
         root: Task = self.interpreter({"op": "achieve", "goal": goal}, None)

@@ -86,6 +86,12 @@ test(bad_plan_clause_names_file_and_line, [ setup(load_bad_plan(File)),
                                             throws(error(plan_error(juggle(_), File:3, _), _)) ]) :-
     plan_check.
 
+test(plan_clause_without_level_names_file_and_line,
+     [ setup(load_plan_text("plans:plan(juggle, plan{subgoals: seq([])}).", File)),
+       cleanup(unload_file(File)),
+       throws(error(plan_error(juggle, File:3, existence_error(plan_slot, level)), _)) ]) :-
+    plan_check.
+
 :- end_tests(plans).
 
 hierarchy_depth(Goal, Path, Depth) :-
@@ -100,5 +106,11 @@ load_bad_plan(File) :-
     tmp_file_stream(text, File, Out),
     format(Out, ":- multifile plans:plan/2.~n~n", []),
     format(Out, "plans:plan(juggle(X), plan{level: basic_manipulation, inputs: [ball-X], subgoals: seq([spin(X)])}).~n", []),
+    close(Out),
+    load_files(File, [module(user)]).
+
+load_plan_text(Clause, File) :-
+    tmp_file_stream(text, File, Out),
+    format(Out, ":- multifile plans:plan/2.~n~n~w~n", [Clause]),
     close(Out),
     load_files(File, [module(user)]).

@@ -70,3 +70,11 @@ def test_a_plan_for_a_goal_without_plan_names_the_file_and_line(tmp_path):
 def test_a_missing_file_is_refused(tmp_path):
     proc = chores("run", "camera_nodded", "--load", str(tmp_path / "none.pl"))
     assert proc.returncode == 2 and "--load" in proc.stderr and "no such file" in proc.stderr
+
+
+def test_a_plan_without_a_level_names_the_file_and_line(tmp_path):
+    bad = user_file(tmp_path, "levelless.pl", ":- multifile plans:plan/2.\n"
+                                              "plans:plan(levelless, plan{ subgoals: seq([]) }).\n")
+    proc = chores("plan", "levelless", "--load", bad)
+    assert proc.returncode == 2
+    assert f"{bad}:2: in the plan for levelless: the plan has no level slot" in proc.stderr
