@@ -8,13 +8,13 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any, Callable, Iterator
 
+from . import queries
 from .swipl_home import PROJECT_ROOT, ensure_swi_home
 
 ensure_swi_home()
 import janus_swi as janus  # noqa: E402  (must follow ensure_swi_home)
 
 KB_FILE = PROJECT_ROOT / "prolog" / "kb.pl"
-Q_LOAD = "executive:executive_load(F)"
 
 
 class KBError(Exception):
@@ -55,7 +55,7 @@ class KnowledgeBase:
         for file in user_files:
             path = Path(file).resolve()
             if path not in KnowledgeBase._loaded:
-                if self.once(Q_LOAD, {"F": str(path)}) is None:
+                if self.once(queries.LOAD, {"F": str(path)}) is None:
                     raise KBError(f"{path}: the file loaded, but its plans do not pass plan_check")
                 KnowledgeBase._loaded.add(path)
 

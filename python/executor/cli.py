@@ -144,10 +144,11 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 
 def _query(args: argparse.Namespace) -> int:
+    from . import queries
     from .bridge import KnowledgeBase
     from .commands import user_files
     kb = KnowledgeBase(user_files=user_files(args))
-    answer = kb.once("executive:executive_query(Q, L, S)", {"Q": args.query, "L": args.limit})
+    answer = kb.once(queries.QUERY, {"Q": args.query, "L": args.limit})
     solutions: list[Any] = answer["S"] if answer else []
     print(json.dumps(solutions, indent=2))
     return 0 if solutions else 1

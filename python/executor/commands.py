@@ -12,6 +12,7 @@ import sys
 from pathlib import Path
 from typing import Any, Iterable, Iterator
 
+from . import queries
 from .usage import UsageError
 
 
@@ -196,7 +197,7 @@ def plan_command(args: argparse.Namespace) -> int:
     else:
         if args.format != "text":
             raise UsageError("--format dot and svg draw the hierarchy: add --tree")
-        plans = kb.once("executive:executive_plan_slots(G, P)", {"G": args.goal})
+        plans = kb.once(queries.PLAN_SLOTS, {"G": args.goal})
         if not plans or not plans["P"]:
             raise UsageError(f"no plan for a goal {args.goal!r} (try: chores query 'goal_level(N, L)')")
         text = format_plans(plans["P"])
@@ -210,10 +211,9 @@ def plan_command(args: argparse.Namespace) -> int:
 def _transformed_plan(kb: Any, goal: str, selection: str) -> str:
     """The plan of a goal term as the executive will run it, after the transformations
     that ``selection`` selects, and what each of them replaced."""
-    from .runs import Q_GOAL_KNOWN
-    if not kb.holds(Q_GOAL_KNOWN, {"G": goal}):
+    if not kb.holds(queries.GOAL_KNOWN, {"G": goal}):
         raise UsageError(f"--transformed needs a goal term that a plan achieves, got {goal!r}")
-    answer = kb.once("executive:executive_plan_transformed(G, T, D)", {"G": goal, "T": selection})
+    answer = kb.once(queries.PLAN_TRANSFORMED, {"G": goal, "T": selection})
     plan = answer["D"]
     lines = [f"plan of {plan['goal']}, as it will run:", str(plan["plan"]).rstrip(), ""]
     applied = plan["applied"]

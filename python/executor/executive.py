@@ -15,6 +15,7 @@ import time as wallclock
 from dataclasses import dataclass, field
 from typing import Any
 
+from . import queries
 from .accounting import ended_by, failure_kinds, failure_summary
 from .bridge import KBError, KnowledgeBase
 from .conditions import FluentRegistry
@@ -23,17 +24,6 @@ from .statistics import execution_statistics
 from .tasks import Context, Task, TaskStatus
 from .trace import Trace
 
-Q_RESET = "executive:executive_reset"
-Q_WORLD = "executive:executive_world(F)"
-Q_CHECK = "plans:plan_check"
-Q_TRANSFORM = "executive:executive_transformations(T, N)"
-Q_ROBOT_STATE = "beliefs:robot_state_update(S)"
-Q_PERCEPTS = "beliefs:belief_frame(P, T, E)"
-Q_UNSEEN = "beliefs:objects_unseen(O)"
-Q_BELIEVED = "executive:executive_believed(Q)"
-Q_CONNECT = "geometry:geometry_connect(O)"
-Q_DISCONNECT = "geometry:geometry_disconnect"
-Q_PERCEPT_PERIOD = "heuristics:robot_parameter(percept_period, P)"
 
 # The base turns on the spot while it rotates and translates slower than 5 mm/s: the
 # kinematic base holds x and y exactly while it turns in place, and even the first tick
@@ -88,8 +78,8 @@ class Executive:
         self.steps_per_tick = steps_per_tick
         # The perception cycle the heuristics assume (a door's state seen within it).
         self.percept_period = percept_period if percept_period is not None \
-            else float(kb.once(Q_PERCEPT_PERIOD)["P"])
-        self.fluents = FluentRegistry(lambda q: kb.holds(Q_BELIEVED, {"Q": q}))
+            else float(kb.once(queries.PERCEPT_PERIOD)["P"])
+        self.fluents = FluentRegistry(lambda q: kb.holds(queries.BELIEVED, {"Q": q}))
         self.interpreter = Interpreter(kb, sim.robot, self.fluents, self.perceive_now, lambda: self.odometer)
         # Distances the robot's own state shows: the base's translation (m), its
         # rotation on the spot and all its rotation, on the spot or while driving (rad),
@@ -112,7 +102,7 @@ class Executive:
         seen = self.sim.perceive()
         self._sensing += wallclock.perf_counter() - t0
         percepts = [p.as_dict() for p in seen]
-        expected = self.kb.once(Q_PERCEPTS, {"P": percepts, "T": round(self.sim.time, 6)})["E"]
+        expected = self.kb.once(queries.PERCEPTS, {"P": percepts, "T": round(self.sim.time, 6)})["E"]
         if expected:
             # Believed things the camera did not see: is the place where each should be
             # in view and empty (a depth image would show the floor or the board behind)?
@@ -121,7 +111,7 @@ class Executive:
             self._sensing += wallclock.perf_counter() - t0
             absent = [e[0] for e, empty in zip(expected, clear) if empty]
             if absent:
-                self.kb.once(Q_UNSEEN, {"O": absent})
+                self.kb.once(queries.UNSEEN, {"O": absent})
         self.fluents.refresh_beliefs()
         self._next_percept = self.sim.time + self.percept_period
 
@@ -140,7 +130,7 @@ class Executive:
         """Send the robot state that changed since the beliefs last heard of it."""
         if self._untold:
             untold, self._untold = self._untold, {}
-            self.kb.once(Q_ROBOT_STATE, {"S": untold})
+            self.kb.once(queries.ROBOT_STATE, {"S": untold})
 
     def _robot_seconds(self) -> float:
         """Wall time so far in the robot's sensors, motion planning and kinematics."""
@@ -181,9 +171,9 @@ class Executive:
         selects the transformation rules the plans are rewritten by: ``none`` (the plans
         as the library states them), ``default`` or names separated by commas. The result
         speaks of this run only, even when the simulator or the trace served others."""
-        self.kb.once(Q_RESET)
-        self.kb.once(Q_WORLD, {"F": str(self.sim.world.path.resolve())})
-        transformations = [str(n) for n in self.kb.once(Q_TRANSFORM, {"T": transform})["N"]]
+        self.kb.once(queries.RESET)
+        self.kb.once(queries.WORLD, {"F": str(self.sim.world.path.resolve())})
+        transformations = [str(n) for n in self.kb.once(queries.TRANSFORM, {"T": transform})["N"]]
         self._last_state = {}
         self._untold = {}
         self.odometer.update({k: 0.0 for k in self.odometer})
@@ -192,9 +182,9 @@ class Executive:
         self.tick_seconds.clear()
         first_event = len(self.trace.events)
         started = self.sim.time
-        if not self.kb.holds(Q_CHECK):   # a bad clause raises with its file and line
+        if not self.kb.holds(queries.PLAN_CHECK):   # a bad clause raises with its file and line
             raise KBError("plan_check failed without naming a clause")
-        self.kb.once(Q_CONNECT, {"O": self.sim.geometry()})
+        self.kb.once(queries.CONNECT, {"O": self.sim.geometry()})
         ctx = Context(trace=self.trace, make=self.interpreter, time=self.sim.time)
         root: Task = self.interpreter({"op": "achieve", "goal": goal}, None)
         wall0 = wallclock.perf_counter()
@@ -227,7 +217,7 @@ class Executive:
             self.kb.before_query = None
             self._end_turn(self._last_state.get("time", self.sim.time))
             self._tell_robot_state()
-            self.kb.once(Q_DISCONNECT)
+            self.kb.once(queries.DISCONNECT)
         wall = wallclock.perf_counter() - wall0
         success = root.status is TaskStatus.SUCCEEDED
         events = self.trace.events[first_event:]

@@ -8,13 +8,10 @@ import shutil
 import subprocess
 from dataclasses import dataclass
 
+from . import queries
 from .bridge import KnowledgeBase
 from .usage import UsageError
 
-Q_SUBGOALS = "plans:subgoal_of(N, S)"
-Q_LEVEL = "plans:goal_level(N, L)"
-Q_BASIC = "plans:basic_goal(N, _)"
-Q_NAME = "term_string(_T, G), callable(_T), functor(_T, N, _)"
 
 # Performed basic goals and perception have no plan: the robot interface does them.
 ROBOT_INTERFACE = "robot interface"
@@ -44,11 +41,11 @@ class Hierarchy:
 
 def build_hierarchy(kb: KnowledgeBase, goal: str, max_depth: int = 12) -> Hierarchy:
     """The hierarchy below ``goal`` (a name or a term; its name counts)."""
-    answer = kb.once(Q_NAME, {"G": goal})
+    answer = kb.once(queries.GOAL_NAME, {"G": goal})
     if answer is None:
         raise UsageError(f"{goal!r} is no goal name or term")
     root = str(answer["N"])
-    if not kb.holds(Q_LEVEL, {"N": root}):
+    if not kb.holds(queries.LEVEL, {"N": root}):
         raise UsageError(f"no plan for a goal named {root!r} (try: chores query 'goal_level(N, L)')")
     levels: dict[str, str] = {}
     edges: list[tuple[str, str]] = []
@@ -60,7 +57,7 @@ def build_hierarchy(kb: KnowledgeBase, goal: str, max_depth: int = 12) -> Hierar
         levels[name] = _level(kb, name)
         if depth >= max_depth:
             continue
-        for row in kb.solutions(Q_SUBGOALS, {"N": name}):
+        for row in kb.solutions(queries.SUBGOALS, {"N": name}):
             sub = str(row["S"])
             if (name, sub) not in edges:
                 edges.append((name, sub))
@@ -71,10 +68,10 @@ def build_hierarchy(kb: KnowledgeBase, goal: str, max_depth: int = 12) -> Hierar
 
 
 def _level(kb: KnowledgeBase, name: str) -> str:
-    answer = kb.once(Q_LEVEL, {"N": name})
+    answer = kb.once(queries.LEVEL, {"N": name})
     if answer is not None:
         return str(answer["L"])
-    if name == "perceive" or kb.holds(Q_BASIC, {"N": name}):
+    if name == "perceive" or kb.holds(queries.BASIC, {"N": name}):
         return ROBOT_INTERFACE
     return "unknown"
 

@@ -11,19 +11,13 @@ from __future__ import annotations
 import time
 from typing import Any, Callable, Protocol
 
+from . import queries
 from .bridge import KnowledgeBase
 from .conditions import FluentRegistry, compile_condition
 from .failures import Failure, PlanError, PlanFailure
 from .tasks import (Context, Decision, Loop, Monitor, Par, Pursue, Seq, Task, TaskStatus,
                     TryInOrder, WaitFor, Whenever, WithFailureHandling)
 
-Q_PLAN = "executive:executive_plan(G, P)"
-Q_HOLDS = "executive:executive_holds(G)"
-Q_OUTCOME = "executive:executive_outcome(G, I, O, T)"
-Q_POSTCONDITION = "executive:executive_postcondition(G, R)"
-Q_RECOVERY = "executive:executive_recovery(G, R, F, N, D)"
-Q_TELL = "executive:executive_tell(F, R)"
-Q_PERCEIVE = "executive:executive_perceive(D, O)"
 
 
 class Robot(Protocol):
@@ -87,7 +81,7 @@ class Interpreter:
         def handle(failure: Failure, attempt: int, ctx: Context) -> Decision:
             self.failures_reported += 1
             report = {**failure.to_dict(), "id": self.failures_reported}
-            answer = self.kb.once(Q_RECOVERY, {"G": goal, "R": recoveries, "F": report, "N": attempt})
+            answer = self.kb.once(queries.RECOVERY, {"G": goal, "R": recoveries, "F": report, "N": attempt})
             if answer is None:
                 return Decision("propagate", reason="no recovery decision")
             decision = answer["D"]
@@ -118,12 +112,12 @@ class Achieve(Task):
 
     def on_start(self, ctx: Context) -> None:
         kb = self.interpreter.kb
-        if kb.holds(Q_HOLDS, {"G": self.goal}):
+        if kb.holds(queries.HOLDS, {"G": self.goal}):
             ctx.trace.emit("skip", self.id, ctx.time, reason="goal holds")
             self._report(ctx, "skipped")
             self.succeed(ctx)
             return
-        plan = kb.once(Q_PLAN, {"G": self.goal})["P"]
+        plan = kb.once(queries.PLAN, {"G": self.goal})["P"]
         for applied in plan.get("transformations", ()):
             ctx.trace.emit("transform", self.id, ctx.time, name=str(applied["name"]),
                            replaced=str(applied["replaced"]), by=str(applied["by"]))
@@ -136,7 +130,7 @@ class Achieve(Task):
         status = self.body.tick(ctx)
         if status is TaskStatus.SUCCEEDED:
             kb = self.interpreter.kb
-            check = kb.once(Q_POSTCONDITION, {"G": self.goal})
+            check = kb.once(queries.POSTCONDITION, {"G": self.goal})
             verdict = str(check["R"]) if check else "ok"
             if verdict != "ok":
                 self._report(ctx, "failed")
@@ -149,7 +143,7 @@ class Achieve(Task):
             self.fail(ctx, self.body.failure)
 
     def _report(self, ctx: Context, outcome: str) -> None:
-        self.interpreter.kb.once(Q_OUTCOME, {"G": self.goal, "I": self.id, "O": outcome,
+        self.interpreter.kb.once(queries.OUTCOME, {"G": self.goal, "I": self.id, "O": outcome,
                                              "T": round(ctx.time, 6)})
 
 
@@ -217,7 +211,7 @@ class Perceive(Task):
 
     def on_tick(self, ctx: Context) -> None:
         self.interpreter.perceive_now()
-        answer = self.interpreter.kb.once(Q_PERCEIVE, {"D": self.designator})
+        answer = self.interpreter.kb.once(queries.PERCEIVE, {"D": self.designator})
         if answer is None:
             raise PlanFailure(Failure("object_not_found", goal=self.label,
                                       designator=self.designator, time=ctx.time))
@@ -235,7 +229,7 @@ class Tell(Task):
         self.interpreter = interpreter
 
     def on_tick(self, ctx: Context) -> None:
-        result = self.interpreter.kb.once(Q_TELL, {"F": self.spec})["R"]
+        result = self.interpreter.kb.once(queries.TELL, {"F": self.spec})["R"]
         self.interpreter.fluents.refresh_beliefs()
         if result != "ok":
             raise PlanFailure(failure_from_dict(result, ctx.time))

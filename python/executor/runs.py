@@ -8,15 +8,11 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from . import queries
 from .bridge import KnowledgeBase
 from .executive import Executive, RunResult
 from .trace import Trace
 
-Q_GOAL = "executive:executive_goal(N, I, G)"
-Q_GOAL_KNOWN = "executive:executive_goal_known(G)"
-Q_GOAL_CHECK = "executive:executive_goal_check(G)"
-Q_HAS_INPUTS = "plans:plan_slot(N, inputs, [_|_])"
-Q_TRANSFORMATION_NAMES = "transformations:transformation_names(T, N)"
 
 
 @dataclass(frozen=True)
@@ -35,25 +31,25 @@ def transformation_names(kb: KnowledgeBase, selection: str) -> list[str]:
     """The transformation rules ``selection`` names, in the order they apply.
 
     Raises KBError naming an unknown rule and listing the known ones."""
-    return [str(n) for n in kb.once(Q_TRANSFORMATION_NAMES, {"T": selection})["N"]]
+    return [str(n) for n in kb.once(queries.TRANSFORMATION_NAMES, {"T": selection})["N"]]
 
 
 def goal_text(kb: KnowledgeBase, goal: str, inputs: dict[str, str]) -> str:
     """The goal term as text: a term given whole, or a name with --NAME TERM inputs.
 
     Raises ValueError for a goal that no plan of the library achieves."""
-    if "(" in goal or not inputs and not kb.holds(Q_HAS_INPUTS, {"N": goal}):
+    if "(" in goal or not inputs and not kb.holds(queries.HAS_INPUTS, {"N": goal}):
         if inputs:
             raise ValueError(f"goal {goal!r} is a term; it takes no --NAME inputs")
         text = goal
     else:
-        answer = kb.once(Q_GOAL, {"N": goal, "I": inputs})
+        answer = kb.once(queries.GOAL, {"N": goal, "I": inputs})
         if answer is None:
             raise ValueError(f"cannot build goal {goal!r} from inputs {inputs}")
         text = str(answer["G"])
-    if not kb.holds(Q_GOAL_KNOWN, {"G": text}):
+    if not kb.holds(queries.GOAL_KNOWN, {"G": text}):
         raise ValueError(f"no plan achieves {text!r} (try: chores query 'goal_level(N, L)')")
-    kb.once(Q_GOAL_CHECK, {"G": text})    # arguments that do not fit the plan's inputs raise
+    kb.once(queries.GOAL_CHECK, {"G": text})    # arguments that do not fit the plan's inputs raise
     return text
 
 
