@@ -17,6 +17,8 @@ EVAL_PERSONS ?= alice,bob
 EVAL_JOBS ?= $(shell nproc)
 EVAL_PASTA_SEED ?= 1
 EVAL_PASTA_FAULTS ?= none
+# EVAL_RESUME=1 keeps the trials already in build/evaluation/ (chores trials --resume)
+EVAL_RESUME ?=
 
 .PHONY: setup run test bench evaluate repl clean
 setup:
@@ -35,7 +37,8 @@ bench: setup
 
 evaluate: setup
 	@$(RUN_ENV) $(PY) scripts/evaluate.py --seeds '$(EVAL_SEEDS)' --persons '$(EVAL_PERSONS)' \
-		--jobs '$(EVAL_JOBS)' --pasta-seed '$(EVAL_PASTA_SEED)' --pasta-faults '$(EVAL_PASTA_FAULTS)'
+		--jobs '$(EVAL_JOBS)' --pasta-seed '$(EVAL_PASTA_SEED)' --pasta-faults '$(EVAL_PASTA_FAULTS)' \
+		$(if $(EVAL_RESUME),--resume)
 
 repl: setup
 	@$(RUN_ENV) $(SWIPL) prolog/kb.pl

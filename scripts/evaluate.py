@@ -136,7 +136,12 @@ def document(args: argparse.Namespace, goal: str, trials: dict[str, Any], shown:
              total: float) -> str:
     low, high = trials["interval"]
     make = (f"make evaluate EVAL_SEEDS={args.seeds} EVAL_PERSONS={args.persons} EVAL_JOBS={args.jobs} "
-            f"EVAL_PASTA_SEED={args.pasta_seed} EVAL_PASTA_FAULTS={args.pasta_faults}")
+            f"EVAL_PASTA_SEED={args.pasta_seed} EVAL_PASTA_FAULTS={args.pasta_faults}"
+            + (" EVAL_RESUME=1" if args.resume else ""))
+    kept = ([f"The trials were kept from an earlier run of the same `chores trials` command "
+             f"(`--resume`), which ran only the seeds missing from "
+             f"`{(DATA / 'set_the_table.jsonl').relative_to(ROOT)}`: the wall time per trial is "
+             f"in the table below, not in the command's line above.", ""] if args.resume else [])
     out = [
         "# Evaluation: the paper's figures, reproduced",
         "",
@@ -146,6 +151,7 @@ def document(args: argparse.Namespace, goal: str, trials: dict[str, Any], shown:
         "| command | wall time |", "|---|---|",
         *[f"| `{line}` | {minutes(seconds)} |" for line, seconds in steps],
         "",
+        *kept,
         "## Success rate of setting the table",
         "",
         f"`{goal}`, {trials['trials']} seeded trials under the default fault profile "
