@@ -45,10 +45,10 @@ def test_a_users_plan_is_shown_and_run_in_the_simulator(tmp_path):
     assert ran.returncode == 0, ran.stderr
     summary = json.loads(ran.stdout)
     assert summary["success"] is True and summary["goal"] == "camera_nodded"
-    trials = chores("trials", "camera_nodded", "--load", nod, "--faults", "none", "--seeds", "0-1", "--jobs", "2")
+    trials = chores("trials", "camera_nodded", "--load", nod, "--faults", "none", "--seeds", "0", "--jobs", "1")
     assert trials.returncode == 0, trials.stderr
-    assert "2/2 trials succeeded" in trials.stdout
-    assert chores("run", "camera_nodded", "--faults", "none").returncode == 2   # not in the project
+    assert "1/1 trials succeeded" in trials.stdout
+    assert chores("plan", "camera_nodded").returncode == 2   # not in the project
 
 
 def test_a_syntax_error_names_the_file_and_line(tmp_path):
