@@ -11,36 +11,21 @@
             executive_goal/3,           % +Name, +Options, -GoalText
             executive_reset/0,
             executive_world/1,          % +WorldFile
-            executive_load/1,           % +File
             executive_query/3,          % +QueryText, +Limit, -Solutions
             term_text/2,                % +Term, -Text
             plan_dict/2,                % +PlanTerm, -Dict
             executive_goal_known/1,     % +GoalText
             executive_plan_slots/2,     % +GoalText, -Plans
             executive_transformations/2, % +SelectionText, -Names
-            executive_plan_transformed/3, % +GoalText, +SelectionText, -Dict
-            executive_transformation_names/2, % +SelectionText, -Names
-            executive_plan_check/0,
-            executive_robot_state/1,    % +StateDict
-            executive_percepts/3,       % +Percepts, +Time, -Expected
-            executive_unseen/1,         % +Objects
-            executive_connect/1,        % +Oracle
-            executive_disconnect/0,
-            executive_percept_period/1, % -Seconds
-            executive_subgoal/2,        % ?GoalName, ?SubgoalName
-            executive_goal_level/2,     % ?GoalName, ?Level
-            executive_basic_goal/1,     % ?Name
-            executive_has_inputs/1,     % +GoalName
-            executive_goal_name/2       % +GoalText, -Name
+            executive_plan_transformed/3 % +GoalText, +SelectionText, -Dict
           ]).
+:- reexport(executive/passed_through).   % what Python asks of the other modules
 :- use_module(library(error), [must_be/2, domain_error/2, existence_error/2, type_error/2]).
 :- use_module(library(apply), [maplist/3]).
 :- use_module(library(lists), [member/2]).
-:- use_module(geometry, [geometry_connect/1, geometry_disconnect/0]).
 :- use_module(plans).
 :- use_module(recovery).
 :- use_module(goal_inputs, [goal_inputs_check/1]).
-:- use_module(user_files, [user_file_load/1]).
 :- use_module(heuristics).
 :- use_module(designators).
 :- use_module(beliefs).
@@ -394,16 +379,6 @@ executive_reset :-
     retractall(heuristics:closing_deferred(_)),
     retractall(heuristics:standing_pose_rejected(_, _)).
 
-%!  executive_load(+File) is det.
-%
-%   A user's file of plans, heuristics, classes and recovery consulted into the
-%   knowledge base, and every plan checked (user_file_load/1, `--load FILE.pl`).
-%
-%   @error as user_file_load/1.
-
-executive_load(File) :-
-    user_file_load(File).
-
 %!  executive_world(+File) is det.
 %
 %   The semantic map is the one of the world file File (the one the simulator was built
@@ -612,44 +587,3 @@ slot_text(Key-Value, Key-Text) :-
 goal_text_readable(Term, Text) :-
     format(string(Text), "~W",
            [Term, [quoted(true), numbervars(true), spacing(next_argument)]]).
-
-% ---------------------------------------------------------------- passed through
-
-%!  executive_transformation_names(+SelectionText, -Names) is det.
-%!  executive_plan_check is det.
-%!  executive_robot_state(+StateDict) is det.
-%!  executive_percepts(+Percepts, +Time, -Expected) is det.
-%!  executive_unseen(+Objects) is det.
-%!  executive_connect(+Oracle) is det.
-%!  executive_disconnect is det.
-%!  executive_percept_period(-Seconds) is det.
-%!  executive_subgoal(?GoalName, ?SubgoalName) is nondet.
-%!  executive_goal_level(?GoalName, ?Level) is nondet.
-%!  executive_basic_goal(?Name) is nondet.
-%!  executive_has_inputs(+GoalName) is semidet.
-%!  executive_goal_name(+GoalText, -Name) is semidet.
-%
-%   What the Python side asks of the other modules, through this one module:
-%   transformation_names/2 (without selecting the rules), plan_check/0,
-%   robot_state_update/1, belief_frame/3, objects_unseen/1, geometry_connect/1,
-%   geometry_disconnect/0, the robot parameter `percept_period`, subgoal_of/2,
-%   goal_level/2, basic_goal/2, whether a goal's plan has named inputs, and the name
-%   of a goal given as text.
-
-executive_transformation_names(Text, Names) :- transformation_names(Text, Names).
-executive_plan_check :- plan_check.
-executive_robot_state(State) :- robot_state_update(State).
-executive_percepts(Percepts, Time, Expected) :- belief_frame(Percepts, Time, Expected).
-executive_unseen(Objects) :- objects_unseen(Objects).
-executive_connect(Oracle) :- geometry_connect(Oracle).
-executive_disconnect :- geometry_disconnect.
-executive_percept_period(Seconds) :- heuristics:robot_parameter(percept_period, Seconds).
-executive_subgoal(Name, Sub) :- subgoal_of(Name, Sub).
-executive_goal_level(Name, Level) :- goal_level(Name, Level).
-executive_basic_goal(Name) :- basic_goal(Name, _).
-executive_has_inputs(Name) :- plan_slot(Name, inputs, [_|_]).
-executive_goal_name(Text, Name) :-
-    term_string(Term, Text),
-    callable(Term),
-    functor(Term, Name, _).
-

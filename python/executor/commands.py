@@ -18,11 +18,10 @@ from .usage import UsageError
 
 def user_files(args: argparse.Namespace) -> tuple[Path, ...]:
     """The files of ``--load``, each checked to exist, as absolute paths."""
-    files = tuple(Path(f).resolve() for f in getattr(args, "load", None) or ())
-    for given, file in zip(args.load or (), files):
-        if not file.is_file():
+    for given in args.load:
+        if not Path(given).is_file():
             raise UsageError(f"--load {given}: no such file")
-    return files
+    return tuple(Path(given).resolve() for given in args.load)
 
 
 def run_settings(args: argparse.Namespace) -> Any:

@@ -29,6 +29,7 @@ import xml.etree.ElementTree as ET
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 import fcl
 import numpy as np
@@ -244,8 +245,9 @@ class Scene:
 
 class ArmSolids:
     """The solids of one arm's links, read from the robot's URDF, grown by the margin,
-    shrunk by the touch depth and grown by the arm clearance (`clear`); `place()` puts them
-    where the (teleported) joints put the links."""
+    shrunk by the touch depth and grown by the arm clearance; `place()` puts them where the
+    (teleported) joints put the links (the clearance solids only when `clear()` asks for
+    them: most checks do not)."""
 
     def __init__(self, client: int, robot: int, urdf: Path, names: Mapping[str, int], links: Iterable[int],
                  fingers: Iterable[int], tolerances: Tolerances) -> None:
@@ -253,16 +255,18 @@ class ArmSolids:
         arm, fingers = set(links), set(fingers)
         named = {name: link for name, link in names.items() if link in arm}
         grown, shrunk = urdf_solids(urdf, named, tolerances.margin), urdf_solids(urdf, named, -tolerances.touch_depth)
-        clear = urdf_solids(urdf, named, tolerances.arm_clearance)
-        self.solids = grown + shrunk + clear
+        self.solids = grown + shrunk
         self.links = tuple(sorted({s.link for s in self.solids}))
         self.objects = [fcl.CollisionObject(s.geometry, fcl.Transform()) for s in self.solids]
-        n, m = len(grown), len(grown) + len(shrunk)
-        self.grown = _manager(self.objects[:n])
-        self.shrunk = _manager(self.objects[n:m])
-        self.clear = _manager(self.objects[m:])
+        self.grown = _manager(self.objects[:len(grown)])
+        self.shrunk = _manager(self.objects[len(grown):])
         self.palm = _manager(o for s, o in zip(grown, self.objects) if s.link not in fingers)
-        self.fingertips = _manager(o for s, o in zip(shrunk, self.objects[n:m]) if s.link in fingers)
+        self.fingertips = _manager(o for s, o in zip(shrunk, self.objects[len(grown):]) if s.link in fingers)
+        self.clear_solids = urdf_solids(urdf, named, tolerances.arm_clearance)
+        self.clear_objects = [fcl.CollisionObject(s.geometry, fcl.Transform()) for s in self.clear_solids]
+        self._clear = _manager(self.clear_objects)
+        self._states: dict[int, Any] = {}
+        self._clear_placed = False
 
     def place(self, wrist: int | None = None) -> LinkPose | None:
         """Move the solids to where the teleported joints put the links; with `wrist`, that
@@ -270,12 +274,25 @@ class ArmSolids:
         links = self.links if wrist is None or wrist in self.links else (*self.links, wrist)
         states = dict(zip(links, p.getLinkStates(self.robot, links, computeForwardKinematics=True,
                                                  physicsClientId=self.client)))
-        for solid, obj in zip(self.solids, self.objects):
+        self._put(self.solids, self.objects, states)
+        for manager in (self.grown, self.shrunk, self.palm, self.fingertips):
+            manager.update()
+        self._states, self._clear_placed = states, False
+        return None if wrist is None else LinkPose(states[wrist][4], states[wrist][5])
+
+    def clear(self) -> fcl.DynamicAABBTreeCollisionManager:
+        """The solids grown by the arm clearance, where the last `place()` put the links."""
+        if not self._clear_placed:
+            self._put(self.clear_solids, self.clear_objects, self._states)
+            self._clear.update()
+            self._clear_placed = True
+        return self._clear
+
+    @staticmethod
+    def _put(solids: Sequence[Solid], objects: Sequence[fcl.CollisionObject], states: Mapping[int, Any]) -> None:
+        for solid, obj in zip(solids, objects):
             state = states[solid.link]
             put(obj, LinkPose(*p.multiplyTransforms(state[4], state[5], *solid.local)))
-        for manager in (self.grown, self.shrunk, self.clear, self.palm, self.fingertips):
-            manager.update()
-        return None if wrist is None else LinkPose(states[wrist][4], states[wrist][5])
 
 
 class RobotBody:
@@ -363,7 +380,7 @@ class Query:
         because a path that grazes a cup or a package in the plan knocks it over when the
         arm lags, when an edge between two checked configurations cuts a corner, or when
         the held thing swings on the way."""
-        if collide(self.loose, arm.clear):
+        if collide(self.loose, arm.clear()):
             return False
         if carried is None or not self.held_grown:
             return True

@@ -10,6 +10,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
+
 ROOT = Path(__file__).resolve().parents[3]
 
 NOD = """\
@@ -59,22 +61,23 @@ def test_a_syntax_error_names_the_file_and_line(tmp_path):
     assert f"{bad}:4:" in proc.stderr and "Syntax error" in proc.stderr
 
 
-def test_a_plan_for_a_goal_without_plan_names_the_file_and_line(tmp_path):
-    bad = user_file(tmp_path, "flying.pl", ":- multifile plans:plan/2.\n\nplans:plan(flying,\n"
-                                           "    plan{ level: higher_level, subgoals: achieve(robot_flying) }).\n")
-    proc = chores("plan", "flying", "--load", bad)
+BAD_PLANS = {
+    "flying": ("plans:plan(flying,\n    plan{ level: higher_level, subgoals: achieve(robot_flying) }).\n",
+               ":3: in the plan for flying: no plan achieves robot_flying"),
+    "levelless": ("plans:plan(levelless, plan{ subgoals: seq([]) }).\n",
+                  ":3: in the plan for levelless: the plan has no level slot"),
+}
+
+
+@pytest.mark.parametrize("goal", sorted(BAD_PLANS))
+def test_a_bad_plan_names_the_file_and_line(tmp_path, goal):
+    clause, message = BAD_PLANS[goal]
+    bad = user_file(tmp_path, f"{goal}.pl", ":- multifile plans:plan/2.\n\n" + clause)
+    proc = chores("plan", goal, "--load", bad)
     assert proc.returncode == 2
-    assert f"{bad}:3: in the plan for flying: no plan achieves robot_flying" in proc.stderr
+    assert bad + message in proc.stderr
 
 
 def test_a_missing_file_is_refused(tmp_path):
     proc = chores("run", "camera_nodded", "--load", str(tmp_path / "none.pl"))
     assert proc.returncode == 2 and "--load" in proc.stderr and "no such file" in proc.stderr
-
-
-def test_a_plan_without_a_level_names_the_file_and_line(tmp_path):
-    bad = user_file(tmp_path, "levelless.pl", ":- multifile plans:plan/2.\n"
-                                              "plans:plan(levelless, plan{ subgoals: seq([]) }).\n")
-    proc = chores("plan", "levelless", "--load", bad)
-    assert proc.returncode == 2
-    assert f"{bad}:2: in the plan for levelless: the plan has no level slot" in proc.stderr

@@ -101,27 +101,43 @@ def test_a_held_body_sinking_into_a_board_collides_unless_pressed_down(client):
     assert not query.held_colliding(at(0.7))
 
 
+class FingerBlock:
+    """The left arm of a robot alone in the world, and 2 cm blocks put beside its first
+    finger along the closing axis, `gap` metres from the finger's side (negative: into it)."""
+
+    def __init__(self, client: int) -> None:
+        self.client = client
+        self.robot = RobotModel(client, str(MODELS / "b21.urdf"), (0.0, 0.0, 0.0))
+        arm = self.robot.arms["left"]
+        self.robot.set_arm("left", (0.0, 0.0, 0.0, 1.2, 0.0, 0.0, 0.0))
+        self.solids = ArmSolids(client, self.robot.body, self.robot.path, self.robot.link_index, arm.links,
+                                arm.fingers, TOLERANCES)
+        [self.shape] = p.getCollisionShapeData(self.robot.body, arm.fingers[0], physicsClientId=client)
+        self.state = p.getLinkState(self.robot.body, arm.fingers[0], computeForwardKinematics=True,
+                                    physicsClientId=client)
+        self.centre = compose(LinkPose(self.state[0], self.state[1]), LinkPose(self.shape[5], self.shape[6]))
+        self.side = np.array(p.getMatrixFromQuaternion(self.centre.orientation)).reshape(3, 3)[:, 1]
+        self.builder = BodyBuilder(client)
+
+    def block(self, gap: float, mass: float = 0.0) -> int:
+        """A block beside the finger (fixed without mass, loose with), and the scene synced."""
+        position = np.array(self.centre.position) + self.side * (self.shape[3][1] / 2 + 0.01 + gap)
+        block = self.builder.build(tuple(position), 0.0, [box((0.02, 0.02, 0.02), (0.0, 0.0, 0.0))], mass=mass)
+        # The block turned as the finger is (its shape has no rotation of its own in the link).
+        p.resetBasePositionAndOrientation(block, position, self.state[1], physicsClientId=self.client)
+        self.scene = Scene(self.client, self.robot.body)
+        self.scene.sync(frozenset())
+        self.solids.place()
+        return block
+
+
 def test_fingers_may_press_into_what_they_touched_but_only_so_deep(client):
-    robot = RobotModel(client, str(MODELS / "b21.urdf"), (0.0, 0.0, 0.0))
-    arm = robot.arms["left"]
-    robot.set_arm("left", (0.0, 0.0, 0.0, 1.2, 0.0, 0.0, 0.0))
-    solids = ArmSolids(client, robot.body, robot.path, robot.link_index, arm.links, arm.fingers, TOLERANCES)
-    finger = arm.fingers[0]
-    [shape] = p.getCollisionShapeData(robot.body, finger, physicsClientId=client)
-    state = p.getLinkState(robot.body, finger, computeForwardKinematics=True, physicsClientId=client)
-    centre = compose(LinkPose(state[0], state[1]), LinkPose(shape[5], shape[6]))
-    side = np.array(p.getMatrixFromQuaternion(centre.orientation)).reshape(3, 3)[:, 1]   # along the closing axis
-    builder = BodyBuilder(client)
+    finger = FingerBlock(client)
 
     def pressed(depth: float, touched: bool) -> bool:
-        position = np.array(centre.position) + side * (shape[3][1] / 2 + 0.01 - depth)
-        block = builder.build(tuple(position), 0.0, [box((0.02, 0.02, 0.02), (0.0, 0.0, 0.0))])
-        # The block turned as the finger is (its shape has no rotation of its own in the link).
-        p.resetBasePositionAndOrientation(block, position, state[1], physicsClientId=client)
-        scene = Scene(client, robot.body)
-        scene.sync(frozenset())
-        solids.place()
-        found = Query(scene, None, frozenset({block}) if touched else frozenset(), TOLERANCES).arm_colliding(solids)
+        block = finger.block(-depth)
+        found = Query(finger.scene, None, frozenset({block}) if touched else frozenset(),
+                      TOLERANCES).arm_colliding(finger.solids)
         p.removeBody(block, physicsClientId=client)
         return found
 
@@ -134,26 +150,12 @@ def test_fingers_may_press_into_what_they_touched_but_only_so_deep(client):
 def test_a_planned_motion_first_keeps_the_arm_clearance_from_loose_things(client):
     """The stricter test of a planned motion: a loose thing a centimetre from a finger is
     no collision, but it is not clear; three centimetres away it is."""
-    robot = RobotModel(client, str(MODELS / "b21.urdf"), (0.0, 0.0, 0.0))
-    arm = robot.arms["left"]
-    robot.set_arm("left", (0.0, 0.0, 0.0, 1.2, 0.0, 0.0, 0.0))
-    solids = ArmSolids(client, robot.body, robot.path, robot.link_index, arm.links, arm.fingers, TOLERANCES)
-    finger = arm.fingers[0]
-    [shape] = p.getCollisionShapeData(robot.body, finger, physicsClientId=client)
-    state = p.getLinkState(robot.body, finger, computeForwardKinematics=True, physicsClientId=client)
-    centre = compose(LinkPose(state[0], state[1]), LinkPose(shape[5], shape[6]))
-    side = np.array(p.getMatrixFromQuaternion(centre.orientation)).reshape(3, 3)[:, 1]
-    builder = BodyBuilder(client)
+    finger = FingerBlock(client)
 
     def checks(gap: float) -> tuple[bool, bool]:
-        position = np.array(centre.position) + side * (shape[3][1] / 2 + 0.01 + gap)
-        block = builder.build(tuple(position), 0.0, [box((0.02, 0.02, 0.02), (0.0, 0.0, 0.0))], mass=0.2)
-        p.resetBasePositionAndOrientation(block, position, state[1], physicsClientId=client)
-        scene = Scene(client, robot.body)
-        scene.sync(frozenset())
-        solids.place()
-        query = Query(scene, None, frozenset(), TOLERANCES)
-        out = query.arm_colliding(solids), query.clear_of_loose(solids, None)
+        block = finger.block(gap, mass=0.2)
+        query = Query(finger.scene, None, frozenset(), TOLERANCES)
+        out = query.arm_colliding(finger.solids), query.clear_of_loose(finger.solids, None)
         p.removeBody(block, physicsClientId=client)
         return out
 
