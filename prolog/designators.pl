@@ -26,6 +26,7 @@
 :- use_module(beliefs, [belief_now/1, object_seen_at/2, object_moved_at/2,
                         must_be_object/1, hand/1, hand_holding/2]).
 :- use_module(designators/entities, [entity_solution/2, entity_satisfies/2]).
+:- reexport(designators/entities, [entity_last_seen/2]).
 :- use_module(designators/locations, [location_solution/2]).
 :- reexport(designators/locations, [location_distance/3, cover_layout/3, cover_location/3]).
 :- use_module(designators/hands, [hand_solution/2]).

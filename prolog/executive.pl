@@ -261,9 +261,15 @@ tellable(closing_done(_)).
 tellable(standing_pose_rejected(_)).
 tellable(entity_out_of_reach(_)).
 
+:- dynamic taken_by_/2.        % Object, the designator whose plan picked it up
+
 tell_fact(belief_holding(Hand, Entity)) :-
     heuristics:entity_object(Entity, Object),
-    belief_holding(Hand, Object).
+    belief_holding(Hand, Object),
+    heuristics:designator_id(Entity, Id),
+    designator_current(Id, Taker),
+    retractall(taken_by_(Object, _)),
+    assertz(taken_by_(Object, Taker)).
 tell_fact(belief_released(Hand)) :-
     belief_released(Hand).
 tell_fact(belief_placed(Entity, Spot)) :-
@@ -298,13 +304,23 @@ tell_fact(entity_out_of_reach(Entity0)) :-
     ->  object_unreached(Object)
     ;   true
     ).
+% A thing still in a hand moved with the hand: it is where it is believed, and stays the
+% reference of the designator that took it (one that matched it while it was held lets
+% go).
 tell_fact(object_moved(Entity0)) :-
     heuristics:designator_id(Entity0, Entity),
     (   designator_reference(Entity, Object)
-    ->  object_moved(Object)
-    ;   true
-    ),
-    designator_invalidate(Entity).
+    ->  (   hand_holding(_, Object)
+        ->  (   designator_current(Entity, Id),
+                \+ ( taken_by_(Object, Taker), designator_current(Taker, Id0), Id0 == Id )
+            ->  designator_invalidate(Entity)
+            ;   true
+            )
+        ;   object_moved(Object),
+            designator_invalidate(Entity)
+        )
+    ;   designator_invalidate(Entity)
+    ).
 
 %!  executive_believed(+QueryText) is semidet.
 %
@@ -377,7 +393,8 @@ executive_reset :-
     retractall(heuristics:designator_memo(_, _)),
     retractall(heuristics:grip_record(_, _, _, _)),
     retractall(heuristics:closing_deferred(_)),
-    retractall(heuristics:standing_pose_rejected(_, _)).
+    retractall(heuristics:standing_pose_rejected(_, _)),
+    retractall(taken_by_(_, _)).
 
 %!  executive_world(+File) is det.
 %

@@ -295,6 +295,10 @@ hand_can_grip(Hand, Object) :-
 %   the entity already; else, among the hands that can grip the entity from a standing
 %   pose clear of open doors, the one whose standing poses for picking and for placing
 %   lie closest together, so that the robot drives least between them.
+%
+%   @throws plan_failure(location_occupied, _) where no spot of Location is free,
+%   plan_failure(location_unreachable, _) where no hand reaches both ends,
+%   plan_failure(hand_unavailable, _) where no free hand can grip the entity.
 
 carry_hand(Entity, _Location, Hand) :-
     atom(Entity),
@@ -313,7 +317,8 @@ carry_hand(Entity, Location, Hand) :-
                   hand_travel_cost(Entity, Location, H, Cost) ),
                 Costed),
         (   Costed == []
-        ->  throw_failure(location_unreachable, _{entity: Object, reason: "no hand can both pick and place it"})
+        ->  location_point(Location, Entity, _),  % no free spot left: location_occupied
+            throw_failure(location_unreachable, _{entity: Object, reason: "no hand can both pick and place it"})
         ;   keysort(Costed, [_-Hand|_])
         )
     ).

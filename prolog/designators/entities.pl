@@ -1,6 +1,7 @@
 :- module(entities,
           [ entity_solution/2,          % +Properties, -Entity
             entity_satisfies/2,         % +Entity, +Properties
+            entity_last_seen/2,         % +Properties, -Entity
             entity_argument/2,          % +Argument, -Entity
             place_argument/2,           % +Argument, -Furniture
             point_argument/2,           % +Argument, -[X, Y, Z]
@@ -18,7 +19,8 @@
                                   supporting_surface/3, seat/3, person_seat/2]).
 :- use_module('../beliefs', [believed_instance/2, believed_object/1, object_type/2,
                              object_pose/2, object_location/2, objects_at/2,
-                             object_stale/1, object_out_of_reach/1, hand_holding/2]).
+                             object_stale/1, object_out_of_reach/1, hand_holding/2,
+                             object_seen_at/2]).
 
 /** <module> Entity designators: which objects and pieces of furniture fit a description
 
@@ -168,6 +170,30 @@ entity_satisfies(Entity, Props) :-
         )
     ;   satisfies_all(Props, Entity)
     ).
+
+%!  entity_last_seen(+Properties, -Entity) is nondet.
+%
+%   Entity fitted Properties when it was last perceived, is said to have moved since
+%   (it is stale) and is not out of reach: where it was seen is the first place to look
+%   for it again.  Most recently seen first.
+
+entity_last_seen(Props, Entity) :-
+    (   select(matches(preferred_entities(Person)), Props, Props1)
+    ->  true
+    ;   Props1 = Props
+    ),
+    findall(Seen-E,
+            ( candidate(Props1, E, Rest),
+              object_stale(E),
+              \+ object_out_of_reach(E),
+              satisfies_all(Rest, E),
+              (   var(Person) -> true ; preferred(Person, E) ),
+              object_seen_at(E, Seen0),
+              Seen is -Seen0 ),
+            Pairs),
+    keysort(Pairs, Sorted),
+    pairs_values(Sorted, Entities),
+    member(Entity, Entities).
 
 satisfies_all([], _).
 satisfies_all([P|Ps], Entity) :-

@@ -4,13 +4,14 @@
             view_pans/2,                % +Place, -Pans
             camera_angles_towards/3     % +Point, -Pan, -Tilt
           ]).
-:- use_module(library(lists), [member/2, append/3, sum_list/2, max_list/2]).
+:- use_module(library(lists), [member/2, append/2, append/3, sum_list/2, max_list/2,
+                                list_to_set/2]).
 :- use_module(library(aggregate), [aggregate_all/3]).
-:- use_module('../designators', [designator_description/2]).
+:- use_module('../designators', [designator_description/2, entity_last_seen/2]).
 :- use_module('../semantic_map', [furniture/2, furniture_pose/2, furniture_size/2, door_of/2,
                                   storage_place/2, container_region/4, supporting_surface/3]).
 :- use_module('../articulations', [articulation_target/3, articulation_working_pose/3]).
-:- use_module('../beliefs', [robot_base_pose/1]).
+:- use_module('../beliefs', [robot_base_pose/1, object_location/2]).
 :- use_module('../ontology', [subclass_of/2]).
 
 /** <module> Heuristics of searching: where to look, from where, and how to aim the camera
@@ -24,21 +25,30 @@ in module heuristics, which imports this module.
 %!  search_place(+Entity, -Place) is nondet.
 %
 %   The perceive strategy of the paper, after looking from where the robot is: the
-%   places where things of the designator's type are usually kept, then the other
-%   places of the semantic map where things stand (surfaces, containers, drawers),
-%   leaving out those behind a door the robot cannot open.
+%   places where things that fit the designator were last seen before they were said
+%   to have moved (entity_last_seen/2), the places where things of the designator's
+%   type are usually kept, then the other places of the semantic map where things stand
+%   (surfaces, containers, drawers), leaving out those behind a door the robot cannot
+%   open.
 
 search_place(Entity, Place) :-
     designator_description(Entity, some(entity, Props)),
     (   memberchk(type(Type), Props) -> true ; Type = thing ),
+    findall(P, ( entity_last_seen(Props, O), object_location(O, L), place_furniture(L, P) ),
+            Seen0),
     findall(P, storage_place(Type, P), Kept),
     findall(P, ( furniture(P, FType),
                  \+ subclass_of(FType, device),
                  once(( supporting_surface(P, _, _) ; container_region(P, _, _, _) )),
                  \+ memberchk(P, Kept) ), Others),
-    append(Kept, Others, Places),
+    append([Seen0, Kept, Others], Places0),
+    list_to_set(Places0, Places),
     member(Place, Places),
+    furniture(Place, _),
     openable(Place).
+
+place_furniture(in(P), P).
+place_furniture(on(P), P).
 
 % A place behind a door is searched only where the robot knows how to open the door
 % (it has no way to pull a door down on a bottom hinge, the dishwasher's).

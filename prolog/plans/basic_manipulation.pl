@@ -356,6 +356,23 @@ plans:plan(part_observed(Part, Expected),
           description: "Look at where a door's or drawer's handle should be (as believed, or open, or closed), so that the beliefs know how far it is open."
         }).
 
+% Looking at a spot before deciding something about it (is it free?): the camera turns
+% to it, then the plan waits for the percepts taken after it turned.
+plans:plan(point_observed(Point),
+    plan{ level: basic_manipulation,
+          inputs: [point-Point],
+          subgoals: seq([ achieve(camera_looking_at(Point)),
+                          achieve(percepts_fresh) ]),
+          description: "Look at a point and wait until what the camera sees there has reached the beliefs."
+        }).
+
+plans:plan(percepts_fresh,
+    plan{ level: basic_manipulation,
+          heuristics: [perception_deadline(Deadline)],
+          subgoals: wait_for(>(time, Deadline)),
+          description: "Wait for the percepts of the camera's next frame."
+        }).
+
 plans:plan(grippers_dried,
     plan{ level: basic_manipulation,
           subgoals: for_each(empty_hand(Hand), achieve(gripper_dried(Hand))),

@@ -96,6 +96,20 @@ test(out_of_reach_until_believed_elsewhere, all(C == [cup_2, cup_1])) :-
     \+ object_out_of_reach(cup_2),
     designator_solution(some(entity, [type(cup), status(clean)]), C).
 
+test(last_seen_before_it_moved, all(C == [cup_1])) :-
+    kitchen,
+    object_moved(cup_1),
+    entity_last_seen([type(cup), status(clean)], C).
+
+test(a_search_starts_where_the_thing_was_last_seen, true(Places = [table, cupboard|_])) :-
+    kitchen,
+    percept(cup, [2.5, 1.2, 0.79, 0.0], _{colour: green, status: clean}, C),
+    belief_percepts([C], 2.0, _),
+    beliefs:object_location(Cup, on(table)),
+    object_moved(Cup),
+    heuristics:designator_id(some(entity, [type(cup), colour(green)]), D),
+    findall(P, heuristics:search_place(D, P), Places).
+
 % ---------------------------------------------------------------- identity
 
 test(bind_and_reference, R == cup_2) :-
@@ -135,6 +149,26 @@ test(reference_of_a_held_thing_renewed, R == cup_2) :-
     belief_released(left),
     robot_state_update(_{time: 110.0}),
     designator_reference(D, R).
+
+% Told that a thing in a hand moved: it did not (it moved with the hand); the designator
+% that took it keeps it, one that matched it while it was held lets go.
+test(a_held_thing_stays_with_the_designator_that_took_it,
+     true(Refs-Stale == [cup_2, none]-false)) :-
+    kitchen,
+    designator_create(some(entity, [type(cup)]), Took),
+    designator_bind(Took, cup_2),
+    robot_state_update(_{time: 5.0, hand_positions: _{left: [4.3, 3.9, 0.95], right: [4.3, 3.6, 0.95]}}),
+    format(string(Held), "belief_holding(left, ~w)", [Took]),
+    executive:executive_tell(Held, ok),
+    designator_create(some(entity, [type(cup)]), Matched),
+    designator_bind(Matched, cup_2),
+    format(string(T1), "object_moved(~w)", [Took]),
+    format(string(T2), "object_moved(~w)", [Matched]),
+    executive:executive_tell(T1, ok),
+    executive:executive_tell(T2, ok),
+    (   beliefs:object_stale(cup_2) -> Stale = true ; Stale = false ),
+    findall(R, ( member(D, [Took, Matched]),
+                 ( designator_reference(D, R0) -> R = R0 ; R = none ) ), Refs).
 
 test(old_reference_renewed_when_seen, R == cup_2) :-
     kitchen,
