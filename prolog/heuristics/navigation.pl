@@ -1,8 +1,9 @@
 :- module(navigation_heuristics,
           [ floor_obstacles/1,          % -Rectangles
+            floor_obstacles/2,          % +[X, Y], -Rectangles
             floor_free/2                % +X, +Y
           ]).
-:- use_module(library(apply), [maplist/3]).
+:- use_module(library(apply), [maplist/3, exclude/3]).
 :- use_module(library(lists), [member/2]).
 :- use_module('../beliefs', [object_location/2, object_pose/2, hand_holding/2]).
 :- use_module('../designators/entities', [entity_radius/2]).
@@ -35,6 +36,21 @@ footprint(Object, [X, Y, R, R]) :-
     object_pose(Object, [X, Y|_]),
     entity_radius(Object, R).
 
+%!  floor_obstacles(+Goal:list, -Rectangles:list) is det.
+%
+%   floor_obstacles/1 for a drive to Goal (`[X, Y]`), less the things that lie where
+%   the base is to stand at Goal: a standing pose on a fallen thing is chosen only where
+%   no free one serves (reachable_grip_standing_pose/4), and the base pushes it aside.
+
+floor_obstacles([X, Y|_], Rectangles) :-
+    floor_obstacles(All),
+    heuristics:robot_parameter(floor_clearance, C),
+    exclude(under_base(X, Y, C), All, Rectangles).
+
+under_base(X, Y, C, [RX, RY, HX, HY]) :-
+    abs(X - RX) < HX + C,
+    abs(Y - RY) < HY + C.
+
 %!  floor_free(+X, +Y) is semidet.
 %
 %   No thing believed to lie on the floor is within the base's footprint standing at
@@ -44,6 +60,4 @@ footprint(Object, [X, Y, R, R]) :-
 floor_free(X, Y) :-
     floor_obstacles(Rectangles),
     heuristics:robot_parameter(floor_clearance, C),
-    \+ ( member([RX, RY, HX, HY], Rectangles),
-          abs(X - RX) < HX + C,
-          abs(Y - RY) < HY + C ).
+    \+ ( member(R, Rectangles), under_base(X, Y, C, R) ).

@@ -14,7 +14,7 @@ achieve/1 skips it when that state already holds.
 plans:plan(robot_at_pose([X, Y, Yaw]),
     plan{ level: basic_goal,
           inputs: [pose-[X, Y, Yaw]],
-          heuristics: [floor_obstacles(Avoid)],
+          heuristics: [floor_obstacles([X, Y], Avoid)],
           subgoals: perform(base_navigate, _{x: X, y: Y, yaw: Yaw, avoid: Avoid}),
           recover: [navigation_blocked],
           % The base ran into something its floor plan did not show (an arm in the way
@@ -26,7 +26,7 @@ plans:plan(robot_at_pose([X, Y, Yaw]),
 plans:plan(robot_at_pose_with_end_vel([X, Y, Yaw], Velocity),
     plan{ level: basic_goal,
           inputs: [pose-[X, Y, Yaw], end_velocity-Velocity],
-          heuristics: [floor_obstacles(Avoid)],
+          heuristics: [floor_obstacles([X, Y], Avoid)],
           subgoals: perform(base_navigate, _{x: X, y: Y, yaw: Yaw, end_vel: Velocity, avoid: Avoid}),
           description: "Drive the base to a pose and arrive still moving, so that a reach can start before the base stops."
         }).
@@ -34,7 +34,7 @@ plans:plan(robot_at_pose_with_end_vel([X, Y, Yaw], Velocity),
 plans:plan(robot_at_pose_slowly([X, Y, Yaw], MaxVelocity),
     plan{ level: basic_goal,
           inputs: [pose-[X, Y, Yaw], max_velocity-MaxVelocity],
-          heuristics: [floor_obstacles(Avoid)],
+          heuristics: [floor_obstacles([X, Y], Avoid)],
           subgoals: perform(base_navigate, _{x: X, y: Y, yaw: Yaw, max_vel: MaxVelocity, avoid: Avoid}),
           description: "Drive the base slowly, as when it pulls a drawer open with a hand on its handle."
         }).

@@ -9,6 +9,9 @@
 Two transport steps next to each other in a sequence, each of a thing that one hand
 can grip, while both hands are free, become one trip: find and pick up the first with
 the left hand, the second with the right, put down the first and then the second.
+While the right hand fetches the second thing, the left hand's grip is watched: a first
+thing that slips meanwhile ends the trip at once (entity_lost), and the steps' own plans
+take over.
 A thing the trip found at its start may have been seen only before its drawer was
 pulled out: where picking it up finds it gone (object_not_found), the trip looks again,
 once.  The
@@ -23,9 +26,11 @@ left: what they find in a hand already they carry on with.
     P = seq([ try_in_order([ seq([ achieve(entity_perceived(D1)),
                                    with_failure_handling(achieve(entity_picked_up(D1, left)),
                                                          recovering(...)),
-                                   achieve(entity_perceived(D2)),
-                                   with_failure_handling(achieve(entity_picked_up(D2, right)),
-                                                         recovering(...)),
+                                   monitor(not(touching(left)), entity_lost,
+                                       seq([ achieve(entity_perceived(D2)),
+                                             with_failure_handling(
+                                                 achieve(entity_picked_up(D2, right)),
+                                                 recovering(...)) ])),
                                    achieve(entity_put_down(D1, L1, left)),
                                    achieve(entity_put_down(D2, L2, right)),
                                    achieve(cover_placed(alice, plate)),
@@ -77,8 +82,8 @@ trip(A-transport(_, EA0, LA0, _), B-transport(_, EB0, LB0, _), Trip) :-
     picked(EB, right, PickB),
     append([ achieve(entity_perceived(EA)),
              PickA,
-             achieve(entity_perceived(EB)),
-             PickB,
+             monitor(not(touching(left)), entity_lost,
+                     seq([achieve(entity_perceived(EB)), PickB])),
              achieve(entity_put_down(EA, LA, left)),
              achieve(entity_put_down(EB, LB, right)) ],
            [A, B, achieve(deferred_containers_closed)],

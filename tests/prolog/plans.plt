@@ -70,6 +70,16 @@ test(a_thing_on_the_floor_is_avoided_by_the_drive, [ cleanup(kb_reset),
     goal_plan(robot_at_pose([1.0, 2.0, 0.0]), with_failure_handling(seq([perform(base_navigate, P2)]), _)),
     get_dict(avoid, P2, Held).
 
+% A standing pose on the fallen plate (chosen only where no free one serves): the base
+% drives there and pushes it aside, so the plate is not avoided on that drive.
+test(a_thing_where_the_base_is_to_stand_is_not_avoided, [ cleanup(kb_reset),
+     true(Avoid == []) ]) :-
+    kb_reset,
+    belief_percepts([_{type: plate, pose: [2.5, 1.9, 0.01, 0.0], properties: _{colour: red}, name: none}],
+                    1.0, _),
+    goal_plan(robot_at_pose([2.3, 1.8, 0.0]), with_failure_handling(seq([perform(base_navigate, Params)]), _)),
+    get_dict(avoid, Params, Avoid).
+
 test(unknown_goal, throws(error(existence_error(plan, fly_to_the_moon), _))) :-
     goal_plan(fly_to_the_moon, _).
 
