@@ -68,9 +68,12 @@ plans:plan(entity_picked_up(Entity0, Requested),
                                retry(seq([ tell(hands_checked), tell(object_moved(Entity)),
                                            achieve(arms_idle), achieve(entity_perceived(Entity)) ]))),
                       % gripping failed again where the entity was seen anew: a wet,
-                      % slippery gripper is the likely cause (the paper's example)
+                      % slippery gripper is the likely cause (the paper's example); and
+                      % another thing that fits as well is tried before this one again
+                      % (a plate knocked askew stays hard to grip)
                       recovery(grip_failure, 3,
                                retry(seq([ achieve(arms_idle), achieve(grippers_dried),
+                                           tell(entity_out_of_reach(Entity)),
                                            tell(object_moved(Entity)),
                                            achieve(entity_perceived(Entity)) ]))),
                       recovery(entity_lost, 2,

@@ -17,6 +17,11 @@ test(second_grip_failure_dries_the_grippers, [true(memberchk(achieve(grippers_dr
     failure(grip_failure, F),
     recovery_decision(entity_picked_up(desig_1, right), F, 2, retry(seq(Steps))).
 
+test(second_grip_failure_tries_another_that_fits_first,
+     [true(memberchk(tell(entity_out_of_reach(desig_1)), Steps))]) :-
+    failure(grip_failure, F),
+    recovery_decision(entity_picked_up(desig_1, right), F, 2, retry(seq(Steps))).
+
 test(budget_spent_propagates, [true(D == propagate(seq([])))]) :-
     failure(grip_failure, F),
     recovery_decision(entity_picked_up(desig_1, right), F, 4, D).
