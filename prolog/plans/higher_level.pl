@@ -194,8 +194,11 @@ plans:plan(entity_transported(Entity, Location),
                                retry(seq([ tell(hands_checked), achieve(arms_idle),
                                            tell(object_moved(Entity)),
                                            achieve(entity_perceived(Entity)) ]))),
+                      % a hand lost it on the way: a hand that still holds it (one of
+                      % the two that carry a pot) lets go too, before the arms move
                       recovery(entity_lost, 1,
-                               retry(seq([ tell(entity_released(Entity)), achieve(arms_idle),
+                               retry(seq([ tell(entity_released(Entity)),
+                                           achieve(empty_grippers_opened), achieve(arms_idle),
                                            tell(object_moved(Entity)),
                                            achieve(entity_perceived(Entity)) ]))),
                       % the spot was found taken on arrival: choose the spot again (the
