@@ -28,7 +28,6 @@
             belief_holding/2,           % +Hand, +Object
             belief_released/1,          % +Hand
             belief_now/1,               % -Time
-            failure_kind/1,             % ?Kind
             failure_report/1,           % +Dict
             failure/5,                  % ?Id, ?Kind, ?Goal, ?Time, ?Context
             goal_outcome_report/1,      % +Dict
@@ -36,6 +35,7 @@
             beliefs_reset/0,
             janus_value/2               % +Value, -Plain
           ]).
+:- reexport(failure_kinds, [failure_kind/1]).
 :- use_module(beliefs/clock, [belief_clock_reset/0]).
 :- use_module(beliefs/robot, [robot_state_reset/0, robot_state_/2]).
 :- use_module(beliefs/objects, [object_beliefs_reset/0]).
@@ -91,22 +91,6 @@ the robot state, so that its clause count can be watched as `beliefs:robot_state
     Objects = [cup_1],
     Place = in(cupboard).
 */
-
-%!  failure_kind(?Kind) is nondet.
-%
-%   The failures the executive monitors (after the paper's eight).  Multifile: other
-%   files add kinds with `beliefs:failure_kind(Kind)` clauses; failure_report/1
-%   accepts these.
-
-:- multifile failure_kind/1.
-failure_kind(entity_lost).
-failure_kind(grip_failure).
-failure_kind(object_not_found).
-failure_kind(location_unreachable).
-failure_kind(navigation_blocked).
-failure_kind(container_stuck).
-failure_kind(location_occupied).
-failure_kind(hand_unavailable).
 
 %!  beliefs_reset is det.
 %

@@ -11,6 +11,7 @@
 :- use_module(library(error), [must_be/2, existence_error/2, domain_error/2, type_error/2]).
 :- use_module(library(lists), [append/2, append/3, member/2]).
 :- use_module(library(apply), [maplist/2, maplist/3]).
+:- use_module(failure_kinds, [failure_kind/1]).
 
 /** <module> The plan library: plans in the structure of the paper's Figure 3
 
@@ -364,20 +365,7 @@ check_goal(Goal) :-
     ).
 
 check_failure_kind(Kind) :-
-    (   executive_failure_kind(Kind) -> true ; domain_error(failure_kind, Kind) ).
-
-%!  executive_failure_kind(?Kind) is nondet.
-%
-%   The eight kinds of failure that plans monitor and recover.
-
-executive_failure_kind(entity_lost).
-executive_failure_kind(grip_failure).
-executive_failure_kind(object_not_found).
-executive_failure_kind(location_unreachable).
-executive_failure_kind(navigation_blocked).
-executive_failure_kind(container_stuck).
-executive_failure_kind(location_occupied).
-executive_failure_kind(hand_unavailable).
+    (   failure_kind(Kind) -> true ; domain_error(failure_kind, Kind) ).
 
 check_node(Node) :-
     var(Node), !.

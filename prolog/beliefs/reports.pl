@@ -9,6 +9,7 @@
 :- use_module(library(apply), [maplist/3]).
 :- use_module(janus_values, [janus_value/2]).
 :- use_module(clock, [advance_time/1]).
+:- use_module('../failure_kinds', [failure_kind/1]).
 
 /** <module> Reports: the failures and the goal outcomes the executive reported
 
@@ -24,7 +25,7 @@
 
 %!  failure_report(+Dict) is det.
 %
-%   Record a failure: keys `id`, `kind` (a beliefs:failure_kind/1), `goal`, `time` and
+%   Record a failure: keys `id`, `kind` (a failure_kinds:failure_kind/1), `goal`, `time` and
 %   optionally `context` (a dict).  Queried with failure/5.
 %
 %   @error type_error(dict, Dict); existence_error(key, Key, Dict);
@@ -33,7 +34,7 @@
 failure_report(Dict) :-
     report_values(Dict, [id, kind, goal, time], [Id, Kind0, Goal, Time], Context),
     downcase_atom(Kind0, Kind),
-    (   beliefs:failure_kind(Kind)          % the multifile hook of beliefs
+    (   failure_kind(Kind)
     ->  true
     ;   domain_error(failure_kind, Kind0)
     ),

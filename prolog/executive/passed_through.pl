@@ -8,6 +8,7 @@
             executive_connect/1,        % +Oracle
             executive_disconnect/0,
             executive_percept_period/1, % -Seconds
+            executive_failure_kinds/1,  % -Kinds
             executive_subgoal/2,        % ?GoalName, ?SubgoalName
             executive_goal_level/2,     % ?GoalName, ?Level
             executive_basic_goal/1,     % ?Name
@@ -20,6 +21,7 @@
 :- use_module('../heuristics', []).
 :- use_module('../transformations', [transformation_names/2]).
 :- use_module('../user_files', [user_file_load/1]).
+:- use_module('../failure_kinds', [failure_kind/1]).
 
 /** <module> What the executive's Python side asks of the other modules
 
@@ -45,6 +47,7 @@ executive_load(File) :-
 %!  executive_connect(+Oracle) is det.
 %!  executive_disconnect is det.
 %!  executive_percept_period(-Seconds) is det.
+%!  executive_failure_kinds(-Kinds:list) is det.
 %!  executive_subgoal(?GoalName, ?SubgoalName) is nondet.
 %!  executive_goal_level(?GoalName, ?Level) is nondet.
 %!  executive_basic_goal(?Name) is nondet.
@@ -54,7 +57,8 @@ executive_load(File) :-
 %   What the Python side asks of the other modules, through this one module:
 %   transformation_names/2 (without selecting the rules), plan_check/0,
 %   robot_state_update/1, belief_frame/3, objects_unseen/1, geometry_connect/1,
-%   geometry_disconnect/0, the robot parameter `percept_period`, subgoal_of/2,
+%   geometry_disconnect/0, the robot parameter `percept_period`, the failure kinds
+%   (failure_kind/1, in the order of their table), subgoal_of/2,
 %   goal_level/2, basic_goal/2, whether a goal's plan has named inputs, and the name
 %   of a goal given as text.
 
@@ -66,6 +70,7 @@ executive_unseen(Objects) :- objects_unseen(Objects).
 executive_connect(Oracle) :- geometry_connect(Oracle).
 executive_disconnect :- geometry_disconnect.
 executive_percept_period(Seconds) :- heuristics:robot_parameter(percept_period, Seconds).
+executive_failure_kinds(Kinds) :- findall(K, failure_kind(K), Kinds).
 executive_subgoal(Name, Sub) :- subgoal_of(Name, Sub).
 executive_goal_level(Name, Level) :- goal_level(Name, Level).
 executive_basic_goal(Name) :- basic_goal(Name, _).

@@ -9,6 +9,7 @@ from pathlib import Path
 from typing import Any, Callable, Iterator
 
 from . import queries
+from .failures import declare_failure_kinds
 from .swipl_home import PROJECT_ROOT, ensure_swi_home
 
 ensure_swi_home()
@@ -58,6 +59,10 @@ class KnowledgeBase:
                 if self.once(queries.LOAD, {"F": str(path)}) is None:
                     raise KBError(f"{path}: the file loaded, but its plans do not pass plan_check")
                 KnowledgeBase._loaded.add(path)
+        answer = self.once(queries.FAILURE_KINDS)
+        if answer is None:
+            raise KBError("the knowledge base declares no failure kinds")
+        declare_failure_kinds([str(kind) for kind in answer["K"]])
 
     def once(self, query: str, inputs: dict[str, Any] | None = None) -> dict[str, Any] | None:
         """First solution of ``query`` as a dict of its variables, or None if it fails."""

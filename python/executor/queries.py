@@ -14,6 +14,7 @@ WORLD = "executive:executive_world(F)"
 CONNECT = "executive:executive_connect(O)"
 DISCONNECT = "executive:executive_disconnect"
 PERCEPT_PERIOD = "executive:executive_percept_period(P)"
+FAILURE_KINDS = "executive:executive_failure_kinds(K)"
 
 # goals and plans
 GOAL = "executive:executive_goal(N, I, G)"

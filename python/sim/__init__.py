@@ -3,10 +3,10 @@ from __future__ import annotations
 
 from .faults import FaultProfile, FaultProfileError
 from .geometry import GeometryOracle
-from .goals import FAILURE_KINDS, Failure, GoalHandle, GoalStatus
+from .goals import Failure, GoalHandle, GoalStatus
 from .sim import Sim
 from .values import InjectedFault, Percept, Pose, Pose2D, RobotState
 from .world import WorldError
 
-__all__ = ["FAILURE_KINDS", "Failure", "FaultProfile", "FaultProfileError", "GeometryOracle", "GoalHandle",
+__all__ = ["Failure", "FaultProfile", "FaultProfileError", "GeometryOracle", "GoalHandle",
            "GoalStatus", "InjectedFault", "Percept", "Pose", "Pose2D", "RobotState", "Sim", "WorldError"]

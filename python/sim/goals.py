@@ -1,16 +1,14 @@
 """Goal handles: the outcome of a basic goal as the executive sees it.
 
-A basic goal runs while `Sim.step` is called and ends in success or in a failure of one of
-the eight kinds the paper monitors; there is no third way out.
+A basic goal runs while `Sim.step` is called and ends in success or in a failure; there
+is no third way out. The kinds a failure may have are the knowledge base's
+(`prolog/failure_kinds.pl`); the executive refuses a failure of a kind not declared there.
 """
 from __future__ import annotations
 
 import enum
 from dataclasses import dataclass, field
 from typing import Any
-
-FAILURE_KINDS = ("entity_lost", "grip_failure", "object_not_found", "location_unreachable",
-                 "navigation_blocked", "container_stuck", "location_occupied", "hand_unavailable")
 
 
 class GoalStatus(enum.Enum):
@@ -23,14 +21,11 @@ class GoalStatus(enum.Enum):
 
 @dataclass(frozen=True)
 class Failure:
-    """Why a goal failed: one of FAILURE_KINDS and a detail dict (reason, values)."""
+    """Why a goal failed: its kind (a failure kind of the knowledge base) and a detail dict
+    (reason, values)."""
 
     kind: str
     detail: dict[str, Any] = field(default_factory=dict)
-
-    def __post_init__(self) -> None:
-        if self.kind not in FAILURE_KINDS:
-            raise ValueError(f"unknown failure kind {self.kind!r}")
 
 
 class GoalError(Exception):

@@ -251,7 +251,7 @@ test(drawer_contents_expected_with_the_drawer, true(E1-E2 == []-[fork_1])) :-
     findall(O, member([O|_], E), E2).
 
 % A fork seen on the floor is dirty from then on, even where it looks clean.
-test(fallen_is_dirty, true(S-S2 == dirty-dirty)) :-
+test(fallen_is_dirty, [nondet, true(S-S2 == dirty-dirty)]) :-
     fresh,
     percept(fork, [2.5, 0.4, 0.01, 0.0], _{status: clean}, F),
     belief_percepts([F], 1.0, [Fork]),

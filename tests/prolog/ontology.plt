@@ -83,7 +83,7 @@ test(new_kind_found_by_function,
     findall(O, ( designator_solution(some(entity, [can(contain_liquid)]), O),
                  object_type(O, _) ), Found).
 
-test(new_kind_inherits, [setup(add_kinds), cleanup(remove_kinds), true(V-S == true-cupboard)]) :-
+test(new_kind_inherits, [setup(add_kinds), cleanup(remove_kinds), nondet, true(V-S == true-cupboard)]) :-
     class_property(mug, contain_liquid, V),
     storage_place(mug, S).
 
