@@ -55,10 +55,18 @@ drawer(Part) :-
 %
 %   The hand that opens or closes Part. The robot stands beyond the free edge of a
 %   door, so the handle lies towards the arm on the hinge's side; drawers are pulled
-%   with the right hand.
+%   with the right hand, or with the left while the right holds something.
 %
-%   @throws plan_failure(hand_unavailable, Context) if that hand is not empty.
+%   @throws plan_failure(hand_unavailable, Context) if that hand (for a drawer:
+%   either hand) is not empty.
 
+articulation_hand(Part, Hand) :-
+    drawer(Part),
+    !,
+    (   heuristics:empty_hand(right) -> Hand = right
+    ;   heuristics:empty_hand(left) -> Hand = left
+    ;   heuristics:throw_failure(hand_unavailable, _{part: Part})
+    ).
 articulation_hand(Part, Hand) :-
     (   hinge(Part, left) -> Hand = left ; Hand = right ),
     (   heuristics:empty_hand(Hand)

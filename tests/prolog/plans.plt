@@ -80,6 +80,17 @@ test(a_thing_where_the_base_is_to_stand_is_not_avoided, [ cleanup(kb_reset),
     goal_plan(robot_at_pose([2.3, 1.8, 0.0]), with_failure_handling(seq([perform(base_navigate, Params)]), _)),
     get_dict(avoid, Params, Avoid).
 
+% The drawer is pulled with the right hand, or with the left while the right holds a cup.
+test(a_drawer_is_pulled_with_the_free_hand, [ cleanup(kb_reset), true(Hands == [right, left]) ]) :-
+    kb_reset,
+    heuristics:articulation_hand(drawer, H1),
+    robot_state_update(_{time: 1.0, hand_positions: _{left: [1.0, 1.0, 1.0], right: [1.2, 1.0, 1.0]}}),
+    belief_percepts([_{type: cup, pose: [1.2, 1.0, 1.0, 0.0], properties: _{colour: red}, name: none}],
+                    1.0, [Cup]),
+    belief_holding(right, Cup),
+    heuristics:articulation_hand(drawer, H2),
+    Hands = [H1, H2].
+
 test(unknown_goal, throws(error(existence_error(plan, fly_to_the_moon), _))) :-
     goal_plan(fly_to_the_moon, _).
 
