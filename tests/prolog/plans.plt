@@ -91,6 +91,21 @@ test(a_drawer_is_pulled_with_the_free_hand, [ cleanup(kb_reset), true(Hands == [
     heuristics:articulation_hand(drawer, H2),
     Hands = [H1, H2].
 
+% Alice's plate spot is littered and nowhere else at her seat is a plate's place: the
+% carrying plan fails with location_occupied (its recovery clears the spot), not with
+% location_unreachable, before it chooses a hand.
+test(a_littered_spot_fails_the_choice_of_hand_as_occupied,
+     [ cleanup(kb_reset), throws(plan_failure(location_occupied, _)) ]) :-
+    kb_reset,
+    belief_percepts([ _{type: plate, pose: [4.3, 3.57, 0.52, 0.0], properties: _{colour: red, status: clean}, name: none},
+                      _{type: cup, pose: [2.5, 0.91, 0.79, 0.0], properties: _{colour: yellow, status: dirty}, name: none} ],
+                    1.0, [Plate, _]),
+    table_setting_heuristics:cover_designators(alice, plate, _, _, At),
+    heuristics:designator_id(At, Location),
+    designator_create(some(entity, [type(plate)]), Entity),
+    designator_bind(Entity, Plate),
+    heuristics:carry_hand(Entity, Location, _).
+
 test(unknown_goal, throws(error(existence_error(plan, fly_to_the_moon), _))) :-
     goal_plan(fly_to_the_moon, _).
 
