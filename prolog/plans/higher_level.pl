@@ -196,7 +196,7 @@ plans:plan(entity_transported(Entity, Location),
                                            achieve(entity_perceived(Entity)) ]))),
                       % a hand lost it on the way: a hand that still holds it (one of
                       % the two that carry a pot) lets go too, before the arms move
-                      recovery(entity_lost, 1,
+                      recovery(entity_lost, 2,
                                retry(seq([ tell(entity_released(Entity)),
                                            achieve(empty_grippers_opened), achieve(arms_idle),
                                            tell(object_moved(Entity)),
@@ -252,8 +252,12 @@ plans:plan(entity_placed_at_location(Entity0, Location0),
           subgoals: seq([ achieve(entity_perceived(Entity)),
                           achieve(entity_transported(Entity, Location)) ]),
           recover: [entity_lost],
-          recovery: [ recovery(entity_lost, 1,
-                               retry(seq([tell(entity_released(Entity)), achieve(arms_idle)]))) ],
+          % lost again after the carrying plan's own retries: let go of it, and find it
+          % (or another that fits) where it fell
+          recovery: [ recovery(entity_lost, 2,
+                               retry(seq([ tell(entity_released(Entity)),
+                                           achieve(empty_grippers_opened), achieve(arms_idle),
+                                           tell(object_moved(Entity)) ]))) ],
           description: "Put an entity described by a designator at a location described by a designator."
         }).
 
