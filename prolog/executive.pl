@@ -273,7 +273,7 @@ tell_fact(belief_holding(Hand, Entity)) :-
 tell_fact(belief_released(Hand)) :-
     belief_released(Hand).
 tell_fact(belief_placed(Entity, Spot)) :-
-    heuristics:entity_object(Entity, Object),
+    placed_object(Entity, Object),
     (   ontology:object_property(Object, size, [_, _, Height]) -> true ; Height = 0.0 ),
     object_placed(Object, Spot, Height).
 tell_fact(hands_checked) :-
@@ -320,6 +320,21 @@ tell_fact(object_moved(Entity0)) :-
             designator_invalidate(Entity)
         )
     ;   designator_invalidate(Entity)
+    ).
+
+% The thing a put-down let go of: the designator's reference, or, where the spot it was
+% put at no longer fits the designator's description (a spot of another's cover), what
+% the designator's plan picked up.
+placed_object(Entity, Object) :-
+    heuristics:designator_id(Entity, Id),
+    (   designator_reference(Id, Object0)
+    ->  Object = Object0
+    ;   designator_current(Id, Current),
+        taken_by_(Object0, Taker),
+        designator_current(Taker, Current0),
+        Current0 == Current
+    ->  Object = Object0
+    ;   heuristics:entity_object(Id, Object)      % throws object_not_found
     ).
 
 %!  executive_believed(+QueryText) is semidet.

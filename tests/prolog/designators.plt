@@ -170,6 +170,26 @@ test(a_held_thing_stays_with_the_designator_that_took_it,
     findall(R, ( member(D, [Took, Matched]),
                  ( designator_reference(D, R0) -> R = R0 ; R = none ) ), Refs).
 
+% Alice's fork put down at a spot of Bob's cover (parked there while her spot is
+% cleared) no longer fits the description "not in the cover of another", yet the robot
+% knows what it put there: the thing the designator's plan picked up.
+test(a_thing_put_down_where_it_no_longer_fits_is_placed_all_the_same,
+     true(Placed-P == ok-[X, Y])) :-
+    kitchen,                                          % fork_1 in the drawer
+    designator_create(some(entity, [type(fork), not(in_cover_of_other(alice))]), Fork),
+    designator_bind(Fork, fork_1),
+    robot_state_update(_{time: 5.0, hand_positions: _{left: [2.0, 3.53, 0.75], right: [4.3, 3.6, 0.95]}}),
+    format(string(Held), "belief_holding(left, ~w)", [Fork]),
+    executive:executive_tell(Held, ok),
+    locations:cover_location(seat_east, class(fork), [X, Y, Z]),
+    belief_released(left),
+    object_placed(fork_1, [X, Y, Z], 0.02),          % as a first telling would
+    \+ designator_reference(Fork, _),               % where it lies, it fits no more
+    format(string(Told), "belief_placed(~w, ~q)", [Fork, [X, Y, Z]]),
+    executive:executive_tell(Told, Placed),
+    object_pose(fork_1, [PX, PY|_]),
+    P = [PX, PY].
+
 test(old_reference_renewed_when_seen, R == cup_2) :-
     kitchen,
     designator_create(some(entity, [type(cup)]), D),
