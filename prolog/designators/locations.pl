@@ -41,6 +41,7 @@ Properties:
   - near(X): cheapest is closest to X (a point, an entity, a designator)
   - standing_for(T): base poses `[X, Y, Yaw]` from which to work at T
   - reachable_with(H), visible: asked of the geometry oracle; false rejects a spot
+  - in_a_cover: within 15 cm of where a thing goes in the cover of any seat
   - not(P): P does not hold for the spot
 
 Solutions are `[X, Y, Z]` with Z the height of the surface the thing is put on; they
@@ -429,6 +430,13 @@ location_holds(Point, near(N)) :-
     point_argument(N, [NX, NY|_]),
     Point = [X, Y|_],
     sqrt((X-NX)**2 + (Y-NY)**2) =< 1.0.
+location_holds([X, Y|_], in_a_cover) :-
+    !,
+    seat(_, Seat, _),
+    cover_layout(Class, _, _),
+    catch(cover_location(Seat, class(Class), [CX, CY, _]), error(_, _), fail),
+    (X - CX)**2 + (Y - CY)**2 < 0.15**2,
+    !.
 location_holds(Point, not(P)) :-
     !,
     \+ location_holds(Point, P).

@@ -403,7 +403,11 @@ test(plate_parked_beside_a_littered_cover, true(Hand-D == right-true)) :-
     heuristics:designator_id(Spot0, Spot),
     heuristics:location_point(Spot, Plate, [X, Y, Z]),
     object_pose(Cup, [CX, CY, _, _]),
-    (   Z =:= 0.74, sqrt((X - CX)**2 + (Y - CY)**2) > 0.15 -> D = true ; D = false ).
+    (   Z =:= 0.74, sqrt((X - CX)**2 + (Y - CY)**2) > 0.15,
+        \+ locations:location_holds([X, Y, Z], in_a_cover)      % nobody's spot
+    ->  D = true
+    ;   D = false
+    ).
 
 % Where no pose in front of a spot lets the base stand (rejected here, as an open
 % drawer in front of the counter blocks them), the plate goes down at a spot of the
