@@ -24,7 +24,6 @@
                                   hinge/2, articulation/3, furniture_world/5,
                                   furniture_local/5]).
 :- use_module('../beliefs', [belief_now/1, robot_base_pose/1]).
-:- use_module(navigation, [floor_free/2]).
 
 /** <module> Heuristics of opening and closing doors and drawers
 
@@ -169,40 +168,33 @@ articulation_path(Part, Target, Via, [X, Y, Z]) :-
 %
 %   Where to stand to move Part to Target: its articulation_working_pose/3 where the
 %   geometry oracle does not report the base's footprint there blocked (an obstacle
-%   left on the floor) and no thing is believed to lie on the floor under it (a fork
-%   that fell from the drawer: the base would have to drive around it, floor_free/2);
-%   else the nearest of a few poses beside it along the front or a little further back
-%   that is free so, keeps clear of the doors, and from which the handle is within
-%   reach; else the same with only the oracle asked; for a drawer to be pulled open,
-%   the pose the base steps back to must be free too. The working pose itself when
-%   none is.
+%   left on the floor); else the nearest of a few poses beside it along the front or a
+%   little further back that is free, keeps clear of the doors, and from which the
+%   handle is within reach; for a drawer to be pulled open, the pose the base steps
+%   back to must be free too. The working pose itself when none is.
 %
 %       ?- articulated_heuristics:free_working_pose(drawer, open, Pose).
 
 free_working_pose(Part, Target, Pose) :-
     articulation_working_pose(Part, Target, Pose0),
-    Pose0 = [X0, Y0, Yaw],
-    (   member(Floor, [clear, any]),
-        member(Along-Back, [0.0-0.0, 0.08-0.0, -0.08-0.0, 0.0-0.08, 0.16-0.0, -0.16-0.0,
-                            0.08-0.08, -0.08-0.08, 0.24-0.0, -0.24-0.0, 0.0-0.16,
-                            0.0-0.24]),
+    (   floor_free_for(Part, Target, Pose0)
+    ->  Pose = Pose0
+    ;   Pose0 = [X0, Y0, Yaw],
+        member(Along-Back, [0.08-0.0, -0.08-0.0, 0.0-0.08, 0.16-0.0, -0.16-0.0,
+                            0.08-0.08, -0.08-0.08]),
         X is X0 - sin(Yaw)*Along - cos(Yaw)*Back,
         Y is Y0 + cos(Yaw)*Along - sin(Yaw)*Back,
         Pose1 = [X, Y, Yaw],
-        floor_free_for(Part, Target, Floor, Pose1),
-        (   Along-Back == 0.0-0.0                % the working pose itself
-        ->  true
-        ;   clear_of_open_doors(Pose1),
-            (   door(Part), Target == open -> clear_of_door_opened(Pose1, Part) ; true ),
-            handle_within_reach(Part, Pose1)
-        )
+        floor_free_for(Part, Target, Pose1),
+        clear_of_open_doors(Pose1),
+        (   door(Part), Target == open -> clear_of_door_opened(Pose1, Part) ; true ),
+        handle_within_reach(Part, Pose1)
     ->  Pose = Pose1
     ;   Pose = Pose0
     ).
 
-floor_free_for(Part, Target, Floor, [X, Y|_]) :-
+floor_free_for(Part, Target, [X, Y|_]) :-
     base_free(X, Y),
-    (   Floor == clear -> floor_free(X, Y) ; true ),
     (   drawer(Part), Target == open
     ->  pulled(Part, [X, Y, 0.0], [PX, PY, _]),
         base_free(PX, PY)

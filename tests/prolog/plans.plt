@@ -106,18 +106,6 @@ test(a_littered_spot_fails_the_choice_of_hand_as_occupied,
     designator_bind(Entity, Plate),
     heuristics:carry_hand(Entity, Location, _).
 
-% A fork fell from the open drawer to the floor where the robot would stand to push it
-% shut: it stands beside the fork instead (the base would have to drive around it).
-test(the_robot_does_not_stand_on_a_fallen_fork_to_close_a_drawer,
-     [ cleanup(kb_reset), true(D > 0.05) ]) :-
-    kb_reset,
-    heuristics:free_working_pose(drawer_2, closed, [X0, Y0, Yaw]),
-    FX is X0 + 0.2*cos(Yaw), FY is Y0 + 0.2*sin(Yaw),        % between it and the drawer
-    belief_percepts([_{type: fork, pose: [FX, FY, 0.01, 0.0], properties: _{status: clean}, name: none}],
-                    1.0, _),
-    heuristics:free_working_pose(drawer_2, closed, [X, Y, _]),
-    D is sqrt((X - X0)**2 + (Y - Y0)**2).
-
 test(unknown_goal, throws(error(existence_error(plan, fly_to_the_moon), _))) :-
     goal_plan(fly_to_the_moon, _).
 
