@@ -75,7 +75,7 @@ executive_plan(Text, Dict) :-
     ),
     First = first(none),
     (   plans:plan(Goal, Slots),
-        catch(plan_expansion(Goal, Slots, Plan0),
+        catch(objects_believed(plan_expansion(Goal, Slots, Plan0)),
               plan_failure(Kind, Context),
               ( First = first(none) -> nb_setarg(1, First, Kind-Context), fail ; fail ))
     ->  plan_transformed(Plan0, Plan, Applied),
@@ -169,7 +169,15 @@ context_value(V, T) :- goal_text(V, T).
 
 executive_holds(Text) :-
     goal_term(Text, Goal),
-    goal_holds(Goal).
+    catch(objects_believed(goal_holds(Goal)), plan_failure(object_not_found, _), fail).
+
+%   objects_believed(:Goal): Goal, where a thing it names is no longer believed (two
+%   percepts of one cup merged into one belief, the name of the other gone) a plan
+%   failure object_not_found, which the plans recover, not an error that ends the run.
+objects_believed(Goal) :-
+    catch(Goal, error(existence_error(object, Object), _),
+          throw(plan_failure(object_not_found, _{object: Object, reason: "no longer believed"}))).
+
 
 %!  executive_outcome(+GoalText, +TaskId, +Outcome, +Time) is det.
 %
@@ -189,7 +197,7 @@ executive_postcondition(Text, Result) :-
     goal_term(Text, Goal),
     (   \+ clause(plans:holds(Goal), _)
     ->  Result = ok
-    ;   goal_holds(Goal)
+    ;   catch(objects_believed(goal_holds(Goal)), plan_failure(object_not_found, _), fail)
     ->  Result = ok
     ;   postcondition_failure(Goal, Result)
     ).
@@ -246,7 +254,7 @@ executive_goal_check(Text) :-
 executive_tell(Text, Result) :-
     goal_term(Text, Fact),
     (   tellable(Fact) -> true ; domain_error(tellable, Fact) ),
-    catch(( tell_fact(Fact), Result = ok ),
+    catch(( objects_believed(tell_fact(Fact)), Result = ok ),
           plan_failure(Kind, Context),
           ( failure_dict(Kind, Fact, Context, Failure), get_dict(failure, Failure, Result) )).
 
@@ -331,6 +339,7 @@ placed_object(Entity, Object) :-
     ->  Object = Object0
     ;   designator_current(Id, Current),
         taken_by_(Object0, Taker),
+        believed_object(Object0),
         designator_current(Taker, Current0),
         Current0 == Current
     ->  Object = Object0
@@ -344,7 +353,7 @@ placed_object(Entity, Object) :-
 executive_believed(Text) :-
     goal_term(Text, Query),
     (   believable(Query) -> true ; domain_error(believable, Query) ),
-    catch(heuristics:Query, plan_failure(_, _), fail).
+    catch(objects_believed(heuristics:Query), plan_failure(_, _), fail).
 
 believable(location_free(_, _)).
 believable(device_state(_, _)).

@@ -106,6 +106,19 @@ test(a_littered_spot_fails_the_choice_of_hand_as_occupied,
     designator_bind(Entity, Plate),
     heuristics:carry_hand(Entity, Location, _).
 
+% A thing no longer believed (two percepts of one cup merged, the other name gone) that
+% a plan names: the plan fails with object_not_found, which the plans recover; it is
+% not an error that ends the run.
+test(a_thing_no_longer_believed_fails_the_plan_as_not_found,
+     [ cleanup(kb_reset), true(Kind-Holds == object_not_found-false) ]) :-
+    kb_reset,
+    executive:executive_plan("entity_perceived(some(entity, [name(cup_99)]))", Plan),
+    Kind = Plan.failure.kind,
+    (   executive:executive_holds("entity_at_location(some(entity, [name(cup_99)]), some(location, [on(table)]))")
+    ->  Holds = true
+    ;   Holds = false
+    ).
+
 test(unknown_goal, throws(error(existence_error(plan, fly_to_the_moon), _))) :-
     goal_plan(fly_to_the_moon, _).
 
