@@ -169,6 +169,10 @@ context_value(V, T) :- goal_text(V, T).
 
 executive_holds(Text) :-
     goal_term(Text, Goal),
+    goal_holds_believed(Goal).
+
+%   goal_holds_believed(+Goal): Goal holds; not where it names a thing no longer believed.
+goal_holds_believed(Goal) :-
     catch(objects_believed(goal_holds(Goal)), plan_failure(object_not_found, _), fail).
 
 %   objects_believed(:Goal): Goal, where a thing it names is no longer believed (two
@@ -197,7 +201,7 @@ executive_postcondition(Text, Result) :-
     goal_term(Text, Goal),
     (   \+ clause(plans:holds(Goal), _)
     ->  Result = ok
-    ;   catch(objects_believed(goal_holds(Goal)), plan_failure(object_not_found, _), fail)
+    ;   goal_holds_believed(Goal)
     ->  Result = ok
     ;   postcondition_failure(Goal, Result)
     ).
@@ -319,8 +323,7 @@ tell_fact(object_moved(Entity0)) :-
     heuristics:designator_id(Entity0, Entity),
     (   designator_reference(Entity, Object)
     ->  (   hand_holding(_, Object)
-        ->  (   designator_current(Entity, Id),
-                \+ ( taken_by_(Object, Taker), designator_current(Taker, Id0), Id0 == Id )
+        ->  (   \+ taken_by(Object, Entity)
             ->  designator_invalidate(Entity)
             ;   true
             )
@@ -337,14 +340,19 @@ placed_object(Entity, Object) :-
     heuristics:designator_id(Entity, Id),
     (   designator_reference(Id, Object0)
     ->  Object = Object0
-    ;   designator_current(Id, Current),
-        taken_by_(Object0, Taker),
-        believed_object(Object0),
-        designator_current(Taker, Current0),
-        Current0 == Current
+    ;   taken_by(Object0, Id),
+        believed_object(Object0)
     ->  Object = Object0
     ;   heuristics:entity_object(Id, Object)      % throws object_not_found
     ).
+
+%   taken_by(?Object, +Designator): the designator (or a version of it) is the one
+%   whose plan picked Object up.
+taken_by(Object, Designator) :-
+    designator_current(Designator, Current),
+    taken_by_(Object, Taker),
+    designator_current(Taker, Current0),
+    Current0 == Current.
 
 %!  executive_believed(+QueryText) is semidet.
 %
