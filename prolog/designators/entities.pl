@@ -6,11 +6,12 @@
             place_argument/2,           % +Argument, -Furniture
             point_argument/2,           % +Argument, -[X, Y, Z]
             entity_radius/2,            % +Entity, -Radius
+            entity_reach_radius/2,      % +Entity, -Radius
             near_radius/1               % -Metres
           ]).
 :- use_module(library(error), [existence_error/2, instantiation_error/1]).
 :- use_module(library(lists), [member/2, append/3, select/3]).
-:- use_module(library(apply), [maplist/2, partition/4, include/3]).
+:- use_module(library(apply), [maplist/2, partition/4, include/3, foldl/4]).
 :- use_module(library(pairs), [pairs_values/2]).
 :- use_module('../ontology', [instance_of/2, object_property/3, status_satisfies/2,
                               class/1, subclass_of/2]).
@@ -376,3 +377,20 @@ entity_radius(Entity, Radius) :-
     ->  Radius is max(SX, SY) / 2
     ;   Radius = 0.05
     ).
+
+%!  entity_reach_radius(+Entity, -Radius) is det.
+%
+%   Radius of the circle Entity takes from what stands beside it: its entity_radius/2,
+%   widened to its handles (the grip points its class gives, 2 cm past them), which
+%   stick out beyond a pot's rim. A hand that sets a thing down beside a pot keeps
+%   clear of the handles; the handles may hang over the edge of what the pot stands on.
+
+entity_reach_radius(Entity, Radius) :-
+    entity_radius(Entity, Radius0),
+    (   object_property(Entity, handles, Handles)
+    ->  foldl(handle_reach, Handles, Radius0, Radius)
+    ;   Radius = Radius0
+    ).
+
+handle_reach([HX, HY|_], R0, R) :-
+    R is max(R0, sqrt(HX**2 + HY**2) + 0.02).

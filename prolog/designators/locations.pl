@@ -24,7 +24,7 @@
 :- use_module('../geometry', [geometric_property/2]).
 :- use_module('../devices', [device_switch_position/2]).
 :- use_module(entities, [entity_argument/2, place_argument/2, point_argument/2,
-                         entity_radius/2]).
+                         entity_radius/2, entity_reach_radius/2]).
 
 /** <module> Location designators: where to put things and where to stand
 
@@ -322,7 +322,7 @@ spot_free(Props, Entity, Clearance, spot([X, Y, Z], Place, _)) :-
          Other \== Entity,
          object_pose(Other, [OX, OY, OZ, _]),
          standing_on(OZ, Z),
-         entity_radius(Other, R),
+         entity_reach_radius(Other, R),
          (OX-X)**2 + (OY-Y)**2 < (Clearance + R)**2,
          \+ cover_neighbour(Props, Entity, Other)
        ).
@@ -475,7 +475,7 @@ location_obstructions(Props, Point, Objects) :-
               Other \== Entity,
               object_pose(Other, [OX, OY, OZ, _]),
               standing_on(OZ, Z),
-              entity_radius(Other, R),
+              entity_reach_radius(Other, R),
               (OX-X)**2 + (OY-Y)**2 < (Clearance + R)**2,
               \+ cover_neighbour(Props, Entity, Other)
             ),

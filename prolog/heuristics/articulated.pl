@@ -14,7 +14,7 @@
             pulled/3,                   % +Drawer, +Point, -Pulled
             drawer_push/6               % +Drawer, -Hand, -Pose, -Start, -End, -Grasp
           ]).
-:- use_module(library(lists), [append/3]).
+:- use_module(library(lists), [append/3, member/2]).
 :- use_module('../articulations', [handle_position/3, handle_normal/3,
                                    articulation_waypoints/3, articulation_working_pose/3,
                                    articulation_target/3, articulation_opening/2,
@@ -24,6 +24,7 @@
                                   hinge/2, articulation/3, furniture_world/5,
                                   furniture_local/5]).
 :- use_module('../beliefs', [belief_now/1, robot_base_pose/1]).
+:- use_module(navigation, [floor_free/2]).
 
 /** <module> Heuristics of opening and closing doors and drawers
 
@@ -167,39 +168,50 @@ articulation_path(Part, Target, Via, [X, Y, Z]) :-
 %!  free_working_pose(+Part, +Target, -Pose) is det.
 %
 %   Where to stand to move Part to Target: its articulation_working_pose/3 where the
-%   geometry oracle does not report the base's footprint there blocked (an obstacle
-%   left on the floor); else the nearest of a few poses beside it along the front or a
-%   little further back that is free, keeps clear of the doors, and from which the
-%   handle is within reach; for a drawer to be pulled open, the pose the base steps
-%   back to must be free too. The working pose itself when none is.
+%   base's footprint there is free, both of furniture and obstacles (the geometry
+%   oracle) and of things believed to lie on the floor (floor_free/2); else the nearest
+%   of a few poses beside it along the front or a little further back that is free,
+%   keeps clear of the doors, and from which the handle is within reach; for a drawer
+%   to be pulled open, the pose the base steps back to must be free too. Poses clear of
+%   the fallen things come first; where none is, one the oracle finds free (the base
+%   pushes a fallen thing aside); the working pose itself when none is.
 %
 %       ?- articulated_heuristics:free_working_pose(drawer, open, Pose).
 
 free_working_pose(Part, Target, Pose) :-
     articulation_working_pose(Part, Target, Pose0),
-    (   floor_free_for(Part, Target, Pose0)
-    ->  Pose = Pose0
-    ;   Pose0 = [X0, Y0, Yaw],
-        member(Along-Back, [0.08-0.0, -0.08-0.0, 0.0-0.08, 0.16-0.0, -0.16-0.0,
-                            0.08-0.08, -0.08-0.08]),
-        X is X0 - sin(Yaw)*Along - cos(Yaw)*Back,
-        Y is Y0 + cos(Yaw)*Along - sin(Yaw)*Back,
-        Pose1 = [X, Y, Yaw],
-        floor_free_for(Part, Target, Pose1),
-        clear_of_open_doors(Pose1),
-        (   door(Part), Target == open -> clear_of_door_opened(Pose1, Part) ; true ),
-        handle_within_reach(Part, Pose1)
+    (   member(Floor, [clear, any]),
+        working_pose_candidate(Part, Target, Floor, Pose0, Pose1)
     ->  Pose = Pose1
     ;   Pose = Pose0
     ).
 
-floor_free_for(Part, Target, [X, Y|_]) :-
-    base_free(X, Y),
+working_pose_candidate(Part, Target, Floor, Pose0, Pose0) :-
+    floor_free_for(Part, Target, Floor, Pose0).
+working_pose_candidate(Part, Target, Floor, [X0, Y0, Yaw], Pose1) :-
+    member(Along-Back, [0.08-0.0, -0.08-0.0, 0.0-0.08, 0.16-0.0, -0.16-0.0,
+                        0.08-0.08, -0.08-0.08]),
+    X is X0 - sin(Yaw)*Along - cos(Yaw)*Back,
+    Y is Y0 + cos(Yaw)*Along - sin(Yaw)*Back,
+    Pose1 = [X, Y, Yaw],
+    floor_free_for(Part, Target, Floor, Pose1),
+    clear_of_open_doors(Pose1),
+    (   door(Part), Target == open -> clear_of_door_opened(Pose1, Part) ; true ),
+    handle_within_reach(Part, Pose1).
+
+floor_free_for(Part, Target, Floor, [X, Y|_]) :-
+    base_free(Floor, X, Y),
     (   drawer(Part), Target == open
     ->  pulled(Part, [X, Y, 0.0], [PX, PY, _]),
-        base_free(PX, PY)
+        base_free(Floor, PX, PY)
     ;   true
     ).
+
+base_free(clear, X, Y) :-
+    floor_free(X, Y),
+    base_free(X, Y).
+base_free(any, X, Y) :-
+    base_free(X, Y).
 
 base_free(X, Y) :-
     geometric_property(base_pose_free(X, Y), Answer),
@@ -234,10 +246,11 @@ pulled(Drawer, [X, Y, Z], [PX, PY, Z]) :-
 
 %!  drawer_push(+Drawer, -Hand, -Pose, -Start, -End, -Grasp) is det.
 %
-%   Push the drawer's front shut with the closed fingers of an empty hand, beside its
-%   handle, standing in front of its middle, clear of the front as it stands. A drawer
-%   pulled out further than the hand reaches from there is pushed as far as it reaches;
-%   it is seen not closed, and the next stroke starts nearer (entity_closed retries).
+%   Push the drawer's front shut with the closed fingers of an empty hand, on the
+%   hand's side of the base, standing in front of the drawer where the floor is free
+%   (free_working_pose/3), clear of the front as it stands. A drawer pulled out further
+%   than the hand reaches from there is pushed as far as it reaches; it is seen not
+%   closed, and the next stroke starts nearer (entity_closed retries).
 %
 %   @throws plan_failure(hand_unavailable, Context) if neither hand is empty.
 
@@ -246,14 +259,16 @@ drawer_push(Drawer, Hand, [BX, BY, Yaw], [SX, SY, Z], [EX, EY, Z], grasp(side, Y
     ;   heuristics:empty_hand(right) -> Hand = right
     ;   heuristics:throw_failure(hand_unavailable, _{part: Drawer})
     ),
-    (   Hand == left -> Side = -0.22 ; Side = 0.22 ),
-    furniture_size(Drawer, [D|_]),
+    furniture_size(Drawer, [D, W|_]),
     furniture_pose(Drawer, [_, _, FYaw]),
     articulation_opening(Drawer, Opening),
     drawer_front_height(Drawer, Z),
     Face is D/2 + 0.023,
-    articulation_working_pose(Drawer, closed, [BX, BY, _]),
-    furniture_local(Drawer, BX, BY, BU, _),
+    free_working_pose(Drawer, closed, [BX, BY, _]),
+    furniture_local(Drawer, BX, BY, BU, BV),
+    (   Hand == left -> Side0 is BV - 0.22 ; Side0 is BV + 0.22 ),
+    Edge is W/2 - 0.04,
+    Side is max(-Edge, min(Edge, Side0)),
     heuristics:robot_parameter(push_reach, Reach),
     SU is Face + Opening + 0.085,
     EU is max(Face + 0.02, BU - Reach),         % a drawer pulled far out: pushed part way

@@ -100,7 +100,7 @@ content_cooked(Container) :-
     memberchk(cooked_pasta, Content).
 
 stirring_tool(Tool) :-
-    heuristics:designator_id(some(entity, [type(wooden_spoon)]), Tool).
+    heuristics:designator_id(some(entity, [type(wooden_spoon), status(clean)]), Tool).
 
 %!  stirring_circle(+Container, +Hand, -Pose, -Look, -Above, -Circle, -Asides) is det.
 %

@@ -4,10 +4,11 @@
             lift_position/4,            % +Entity, +Hand, -Position, -Grasp
             held_grasp/3,               % +Object, +Hand, -Grasp
             hands_shifted/5,            % +Object, +[X, Y], +DZ, -Left, -Right
-            two_hand_lift/4,            % +Entity, -Left, -Right, -Grasps
+            two_hand_lift/4,            % +Entity, -Up, -Lift, -Grasps
             retract_points/5,           % +Entity, +Hand, -Out, -Carry, -Grasp
             withdraw_distance/3,        % +Hand, +Out, -Distance
             raised_point/3,             % +Hand, +Rise, -Point
+            two_hand_retreat/4,         % +Entity, -Left, -Right, -Grasps
             drop_trajectory/6,          % +Entity, +Hand, +Point, -Approach, -Put, -Grasp
             drop_reachable_from/4,      % +Object, +Hand, +Point, +Pose
             two_hand_drop/7,            % +Entity, +Point, -LeftApproach, -RightApproach, -Left, -Right, -Grasps
@@ -231,34 +232,63 @@ lift_position(Entity, Hand, [X, Y, Z], Grasp) :-
     Z is Z0 + H,
     held_grasp(Object, Hand, Grasp).
 
-%!  two_hand_lift(+Entity, -Left, -Right, -Grasps) is det.
+%!  two_hand_lift(+Entity, -Up, -Lift, -Grasps) is det.
 %
-%   Both hands straight up by the lift height, and at least so far that the entity's
-%   bottom clears what stands on a worktop (a pot lifted out of the sink), with the
-%   grasps they hold the entity with; up to 10 cm lower (never under that clearance)
-%   where the geometry oracle says an arm does not reach so high from where it stands.
+%   Lifting the entity with both hands, in two straight moves: Up (`Left-Right`)
+%   straight up until the entity's bottom clears the rim of the container it stands in
+%   (or by 5 cm in the open), then Lift, up by the lift height and at least so far that
+%   the bottom clears what stands on a worktop (a pot lifted out of the sink), and drawn
+%   towards the robot by `two_hand_lift_pull` (a pot at the back of the sink is at the
+%   edge of the arms' reach that high straight above itself), or straight up where
+%   only that keeps both arms within reach; up to 10 cm lower (never under that
+%   clearance) where the geometry oracle says an arm reaches no such point. Grasps are those the hands hold the entity with.
 %
 %   @throws plan_failure(hand_unavailable, Context) if a hand's position is unknown.
 
-two_hand_lift(Entity, [LX, LY, LZ], [RX, RY, RZ], Grasps) :-
+two_hand_lift(Entity, [LX, LY, LZU]-[RX, RY, RZU], Lift, Grasps) :-
     heuristics:entity_object(Entity, Object),
     held_grasp(Object, both, Grasps),
     heuristics:hand_position(left, [LX, LY, LZ0]),
     heuristics:hand_position(right, [RX, RY, RZ0]),
     heuristics:robot_parameter(two_hand_lift_height, H0),
     heuristics:robot_parameter(two_hand_carry_bottom, Bottom),
+    heuristics:robot_parameter(two_hand_lift_pull, MaxPull),
     object_pose(Object, [_, _, OZ|_]),
     object_height(Object, OH),
-    Needed is Bottom - (OZ - OH/2),
+    Base is OZ - OH/2,
+    Needed is Bottom - Base,
     H1 is max(H0, Needed),
+    rim_rise(Object, Base, Rise0),
+    Rise is min(Rise0, H1),
+    LZU is LZ0 + Rise, RZU is RZ0 + Rise,
+    robot_base_pose([_, _, Yaw]),
     (   member(H, [H1, H1 - 0.05, H1 - 0.1]),
-        H >= max(0.1, Needed),
-        LZ is LZ0 + H, RZ is RZ0 + H,
-        \+ ( member(Arm-P, [left-[LX, LY, LZ], right-[RX, RY, RZ]]),
-             geometric_property(within_reach(Arm, P, top), Answer),
-             Answer == false )
-    ->  true
-    ;   LZ is LZ0 + H1, RZ is RZ0 + H1
+        H >= max(Rise, Needed),
+        member(Pull, [MaxPull, 0.0]),
+        lifted_pair([LX, LY, LZ0]-[RX, RY, RZ0], H, Pull, Yaw, Lift0),
+        both_within_reach(Lift0)
+    ->  Lift = Lift0
+    ;   lifted_pair([LX, LY, LZ0]-[RX, RY, RZ0], H1, MaxPull, Yaw, Lift)
+    ).
+
+lifted_pair([LX, LY, LZ0]-[RX, RY, RZ0], H, Pull, Yaw, [LX1, LY1, LZ]-[RX1, RY1, RZ]) :-
+    DX is -cos(Yaw)*Pull, DY is -sin(Yaw)*Pull,
+    LX1 is LX + DX, LY1 is LY + DY, LZ is LZ0 + H,
+    RX1 is RX + DX, RY1 is RY + DY, RZ is RZ0 + H.
+
+both_within_reach(L-R) :-
+    \+ ( member(Arm-P, [left-L, right-R]),
+         geometric_property(within_reach(Arm, P, top), Answer),
+         Answer == false ).
+
+%   rim_rise(+Object, +Bottom, -Rise): how far the object must rise straight up before it
+%   may move sideways: its bottom 3 cm over the top of the container it stands in,
+%   5 cm at least.
+rim_rise(Object, Bottom, Rise) :-
+    (   object_location(Object, in(Container)),
+        once(container_region(Container, _, _, Top))
+    ->  Rise is max(0.05, Top + 0.03 - Bottom)
+    ;   Rise = 0.05
     ).
 
 %!  retract_points(+Entity, +Hand, -Out, -Carry, -Grasp) is det.
@@ -303,6 +333,22 @@ retract_points(Entity, Hand, Out, [CX, CY, CZ], Grasp) :-
 raised_point(Hand, Rise, [X, Y, Z]) :-
     heuristics:hand_position(Hand, [X, Y, Z0]),
     Z is Z0 + Rise.
+
+%!  two_hand_retreat(+Entity, -Left, -Right, -Grasps) is det.
+%
+%   Both hands drawn straight up from the entity they hold, by
+%   `two_hand_retreat_height`, with the grasps they hold it with: once they have let go
+%   of a pot's handles they rise clear of them before the arms fold back, which would
+%   otherwise drag the handles round with the fingers.
+%
+%   @throws plan_failure(hand_unavailable, Context) if a hand's position is unknown.
+
+two_hand_retreat(Entity, Left, Right, Grasps) :-
+    heuristics:entity_object(Entity, Object),
+    held_grasp(Object, both, Grasps),
+    heuristics:robot_parameter(two_hand_retreat_height, Rise),
+    raised_point(left, Rise, Left),
+    raised_point(right, Rise, Right).
 
 %!  withdraw_distance(+Hand, +Out, -Distance) is det.
 %

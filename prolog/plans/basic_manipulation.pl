@@ -151,10 +151,11 @@ plans:plan(entity_lifted(Entity, Hand),
 plans:plan(entity_lifted(Entity, both),
     plan{ level: basic_manipulation,
           inputs: [entity-Entity, hand-both],
-          heuristics: [two_hand_lift(Entity, Left, Right, Grasps)],
+          heuristics: [two_hand_lift(Entity, UpLeft-UpRight, Left-Right, Grasps)],
           subgoals: monitor(not(touching(both)), entity_lost,
-                            achieve(hands_at_pose_straight(Left, Right, Grasps))),
-          description: "Lift the entity with both hands."
+                            seq([ achieve(hands_at_pose_straight(UpLeft, UpRight, Grasps)),
+                                  achieve(hands_at_pose_straight(Left, Right, Grasps)) ])),
+          description: "Lift the entity with both hands: straight up out of what it stands in, then up and towards the robot as far as the arms reach."
         }).
 
 % Each way of withdrawing is planned when it is tried, from where the hand is then.
@@ -245,12 +246,14 @@ plans:plan(entity_unhanded(Entity, Hand),
 plans:plan(entity_unhanded(Entity, both),
     plan{ level: basic_manipulation,
           inputs: [entity-Entity, hand-both],
-          heuristics: [opening_velocity(left, V)],
+          heuristics: [ opening_velocity(left, V),
+                        two_hand_retreat(Entity, Left, Right, Grasps) ],
           subgoals: seq([ par([ achieve(hand_not_gripping_with_end_vel(left, V)),
                                 achieve(hand_not_gripping_with_end_vel(right, V)) ]),
                           tell(belief_released(both)),
+                          achieve(hands_at_pose_straight(Left, Right, Grasps)),
                           achieve(arms_idle) ]),
-          description: "Open both hands and withdraw them."
+          description: "Open both hands, draw them straight up off the handles, and withdraw them."
         }).
 
 % Doors: grip the handle, move it along the hinge's arc, let go, withdraw.

@@ -92,7 +92,16 @@ plans:plan(entity_picked_up(Entity0, Requested),
                                            tell(hands_checked), tell(entity_released(Entity)),
                                            achieve(empty_grippers_opened),
                                            tell(object_moved(Entity)), achieve(arms_idle),
-                                           achieve(entity_perceived(Entity)) ]))) ],
+                                           achieve(entity_perceived(Entity)) ]))),
+                      % out of tries: the entity is let go of all the same, so that the
+                      % plan above does not take a thing still down in the furniture for
+                      % one picked up
+                      recovery(location_unreachable, 3,
+                               propagate(seq([ tell(hands_checked),
+                                               tell(entity_released(Entity)),
+                                               achieve(empty_grippers_opened),
+                                               tell(object_moved(Entity)),
+                                               achieve(arms_idle) ]))) ],
           description: "Search the entity described by the designator. If it is already gripped do nothing; otherwise grip and lift it at a suitable location."
         }).
 

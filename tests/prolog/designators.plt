@@ -337,6 +337,15 @@ test(free_spot_on_littered_table, true(Free)) :-
     designator_solution(some(location, [on(table), for(cup_1)]), [X, Y, Z]), !,
     Free = ( Z =:= 0.74, sqrt((X-X0)**2 + (Y-Y0)**2) >= 0.075 ).
 
+% A pot on the table: a spot for a glass beside it keeps clear of its handles, which
+% stick out beyond its rim, though the pot itself may stand with them over an edge.
+test(free_spot_keeps_clear_of_handles, true(D >= 0.165 + 0.04)) :-
+    kitchen,
+    percept(cooking_pot, [2.5, 1.2, 0.74, 0.0], _{status: clean}, Pot),
+    belief_percepts([Pot], 2.0, _),
+    designator_solution(some(location, [on(table), near([2.5, 1.2]), for(glass)]), [X, Y, _]), !,
+    D is sqrt((X - 2.5)**2 + (Y - 1.2)**2).
+
 test(full_table_throws_location_occupied,
      throws(plan_failure(location_occupied, _))) :-
     kitchen,
