@@ -12,7 +12,6 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING
 
 import numpy as np
 import pybullet as p
@@ -20,12 +19,10 @@ import pybullet as p
 from . import b21_model as model
 from .collision_world import ArmSolids, Query, RobotBody, Scene, Tolerances, clearance, compose
 from .goals import GoalError
+from .gripper import Hands
 from .planner import rrt_connect
 from .robot_model import ARMS, GRASP_OFFSET, RobotModel
 from .values import LinkPose
-
-if TYPE_CHECKING:
-    from .gripper import Hands
 
 POSITION_TOLERANCE = 0.01
 # The arm must not touch fixed things (margin 0); fingers may press touch_depth into what
@@ -107,7 +104,7 @@ def orientation_error(a: Sequence[float], b: Sequence[float]) -> float:
 class ArmKinematics:
     """IK and collision checks for both arms of one robot."""
 
-    def __init__(self, robot: RobotModel, obstacles: Callable[[], set[int]], hands: "Hands",
+    def __init__(self, robot: RobotModel, obstacles: Callable[[], set[int]], hands: Hands,
                  rng: np.random.Generator) -> None:
         self.robot = robot
         self.client = robot.client

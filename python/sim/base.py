@@ -5,19 +5,20 @@ acceleration limits (PyBullet carries the arms and, through the grasp constraint
 the hands hold). It never passes through furniture, because the path comes from the
 floor-plan planner and every few steps the robot's contacts are checked: a body in the
 way triggers one replan around it, and navigation_blocked if there is none.
+
+The controllers drive the robot through `Chassis`, what they need of it (robot.Robot).
 """
 from __future__ import annotations
 
 import math
-from typing import TYPE_CHECKING, Any
+from typing import Any, Protocol
 
 import pybullet as p
 
 from .goals import GoalError
-from .navigation import FOOTPRINT, angle_diff
-
-if TYPE_CHECKING:
-    from .robot import Robot
+from .navigation import FOOTPRINT, FloorGrid, angle_diff
+from .robot_model import RobotModel
+from .values import Pose2D
 
 ACCELERATION = 0.8
 ANGULAR_ACCELERATION = 2.0
@@ -41,10 +42,32 @@ def _profile(distance: float, limit: float, accel: float) -> float:
     return min(limit, math.sqrt(2.0 * accel * max(distance, 0.0)))
 
 
+class Chassis(Protocol):
+    """What a base goal needs of the robot: its body, the bodies it may not touch, the
+    kinematic base and the floor plan."""
+
+    model: RobotModel
+    client: int
+    floor: int
+    static_bodies: set[int]
+    obstacles: set[int]
+
+    def hands_held(self) -> set[int]: ...
+
+    def base_pose(self) -> Pose2D: ...
+
+    def set_base(self, x: float, y: float, yaw: float, velocity: tuple[float, float, float]) -> None: ...
+
+    def body_name(self, body: int) -> str: ...
+
+    def floor_grid(self, extra: set[int] = ...,
+                   avoid: tuple[tuple[float, float, float, float], ...] = ...) -> FloorGrid: ...
+
+
 class BaseController:
     """Common state: the robot, the step counter for contact checks, the current speeds."""
 
-    def __init__(self, robot: Robot) -> None:
+    def __init__(self, robot: Chassis) -> None:
         self.robot = robot
         self.steps = 0
 
@@ -68,13 +91,13 @@ class BaseController:
         robot = self.robot
         return frozenset(c[2] for c in p.getContactPoints(bodyA=robot.model.body, physicsClientId=robot.client)
                          if c[2] not in (robot.model.body, robot.floor) and c[2] not in robot.static_bodies
-                         and c[2] not in robot.sim.obstacles)
+                         and c[2] not in robot.obstacles)
 
 
 class BaseTurn(BaseController):
     """Turn on the spot to an absolute yaw."""
 
-    def __init__(self, robot: Robot, params: dict[str, Any]) -> None:
+    def __init__(self, robot: Chassis, params: dict[str, Any]) -> None:
         super().__init__(robot)
         self.target = float(params["angle"])
         self.limit = float(params.get("max_vel", 1.0))
@@ -111,7 +134,7 @@ class BaseTurn(BaseController):
 class BaseNavigate(BaseController):
     """Drive through optional waypoints to (x, y), then turn to yaw if given."""
 
-    def __init__(self, robot: Robot, params: dict[str, Any]) -> None:
+    def __init__(self, robot: Chassis, params: dict[str, Any]) -> None:
         super().__init__(robot)
         self.goal = (float(params["x"]), float(params["y"]))
         self.yaw = float(params["yaw"]) if params.get("yaw") is not None else None

@@ -3,21 +3,22 @@
 A controller's `tick(dt)` returns True when its goal is achieved and raises GoalError to
 end it with a failure; `result()` gives the result dict. Targets are checked when the goal
 starts (IK, joint limits, planning), so an unreachable target fails at once instead of
-moving the arm somewhere else.
+moving the arm somewhere else. They drive the robot through `Manipulator`, what they
+need of it (robot.Robot).
 """
 from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from typing import TYPE_CHECKING, Any
+from typing import Any, Protocol
 
 import numpy as np
 
-from .arm import IDLE, ArmMotion, drive_arm, grasp_orientation, hand_yaw
+from .arm import IDLE, ArmKinematics, ArmMotion, drive_arm, grasp_orientation, hand_yaw
 from .goals import GoalError
-
-if TYPE_CHECKING:
-    from .robot import Robot
+from .gripper import Hands
+from .robot_model import RobotModel
+from .values import CameraState, Pose2D
 
 SETTLE_TOLERANCE = 0.03
 LAG_TOLERANCE = 0.15
@@ -25,6 +26,31 @@ COMPLIANT_SETTLE = 0.3   # both wrists turning a thing held in both hands
 COMPLIANT_LAG = 0.4
 STUCK_S = 0.6
 WRIST_JOINTS = {"pitch": -2, "roll": -1}   # indices in an arm's joints (b21_model.ARM_JOINTS)
+
+
+class Manipulator(Protocol):
+    """What the arm, gripper, camera and drying goals need of the robot: its body and
+    kinematics, its hands, the furniture it may not hold, and the camera's drive."""
+
+    model: RobotModel
+    kinematics: ArmKinematics
+    hands: Hands
+    static_bodies: set[int]
+    zoom: float
+
+    def arm_param(self, params: dict[str, Any], key: str = ...) -> str: ...
+
+    def base_pose(self) -> Pose2D: ...
+
+    def body_name(self, body: int) -> str: ...
+
+    def grasp(self, hand: str, body: int, link: int) -> str: ...
+
+    def camera_limits(self) -> dict[str, tuple[float, float]]: ...
+
+    def drive_camera(self, pan: float, tilt: float) -> None: ...
+
+    def camera_state(self) -> CameraState: ...
 
 
 def _limits_ok(lower: tuple[float, ...], upper: tuple[float, ...], angles: list[float]) -> bool:
@@ -40,7 +66,7 @@ def _turning(grasp: str, start_yaw: float, end_yaw: float) -> Callable[[float], 
 class ArmGoal:
     """Move one arm through joint-space waypoints (from angles, a pose via IK, or a plan)."""
 
-    def __init__(self, robot: Robot, arm: str, waypoints: list[np.ndarray], max_vel: float, planned: bool) -> None:
+    def __init__(self, robot: Manipulator, arm: str, waypoints: list[np.ndarray], max_vel: float, planned: bool) -> None:
         self.robot, self.arm = robot, arm
         self.motion = ArmMotion(arm, waypoints, max_vel)
         self.planned = planned
@@ -50,7 +76,7 @@ class ArmGoal:
         self.moved = float(sum(np.max(np.abs(b - a)) for a, b in zip(waypoints, waypoints[1:])))
 
     @classmethod
-    def joints(cls, robot: Robot, params: dict[str, Any]) -> ArmGoal:
+    def joints(cls, robot: Manipulator, params: dict[str, Any]) -> ArmGoal:
         arm = robot.arm_param(params)
         angles = params.get("angles")
         if angles == "idle":
@@ -70,7 +96,7 @@ class ArmGoal:
         return cls(robot, arm, path, float(params.get("max_vel", 1.0)), True)
 
     @classmethod
-    def wrist(cls, robot: Robot, params: dict[str, Any]) -> ArmGoal:
+    def wrist(cls, robot: Manipulator, params: dict[str, Any]) -> ArmGoal:
         """The wrist's roll (or, with joint "pitch", its pitch) to an angle or by a turn."""
         arm = robot.arm_param(params)
         idx = robot.model.arms[arm]
@@ -85,7 +111,7 @@ class ArmGoal:
         return cls(robot, arm, [current, target], float(params.get("max_vel", 1.5)), False)
 
     @classmethod
-    def wrists(cls, robot: Robot, params: dict[str, Any]) -> ArmGoal | ArmsGoal:
+    def wrists(cls, robot: Manipulator, params: dict[str, Any]) -> ArmGoal | ArmsGoal:
         """A wrist turn of one arm, or of both together (`arm: both`), as one goal."""
         if params.get("arm") != "both":
             return cls.wrist(robot, params)
@@ -97,7 +123,7 @@ class ArmGoal:
         return goal
 
     @classmethod
-    def pose(cls, robot: Robot, params: dict[str, Any]) -> ArmGoal:
+    def pose(cls, robot: Manipulator, params: dict[str, Any]) -> ArmGoal:
         arm = robot.arm_param(params)
         position = [float(v) for v in params["position"]]
         grasp = str(params.get("grasp", "top"))
@@ -174,8 +200,8 @@ def _synchronise(a: ArmMotion, b: ArmMotion) -> None:
 class ArmsGoal:
     """Both arms together: succeeds when both do, fails when either fails."""
 
-    def __init__(self, robot: Robot, params: dict[str, Any],
-                 make: Callable[[Robot, dict[str, Any]], ArmGoal] = ArmGoal.pose) -> None:
+    def __init__(self, robot: Manipulator, params: dict[str, Any],
+                 make: Callable[[Manipulator, dict[str, Any]], ArmGoal] = ArmGoal.pose) -> None:
         self.goals = {}
         for arm in ("left", "right"):
             sub = dict(params[arm])
@@ -205,7 +231,7 @@ def held_pair(common: set[tuple[int, int]], furniture: set[int]) -> tuple[int, i
 class GripperGoal:
     """Move the fingers to an opening; end there or when they stall on contact."""
 
-    def __init__(self, robot: Robot, params: dict[str, Any]) -> None:
+    def __init__(self, robot: Manipulator, params: dict[str, Any]) -> None:
         self.robot = robot
         self.hand = robot.arm_param(params, key="hand")
         self.target = float(params["position"])
@@ -284,7 +310,7 @@ class GripperGoal:
 class CameraGoal:
     """Pan, tilt and zoom the camera."""
 
-    def __init__(self, robot: Robot, params: dict[str, Any]) -> None:
+    def __init__(self, robot: Manipulator, params: dict[str, Any]) -> None:
         self.robot = robot
         state = robot.camera_state()
         self.pan = float(params.get("pan", state.pan))
@@ -311,12 +337,12 @@ class CameraGoal:
 class DryGoal:
     """Dry a hand's gripper (wipe it on the robot's towel): takes dry_s seconds."""
 
-    def __init__(self, robot: Robot, params: dict[str, Any]) -> None:
+    def __init__(self, robot: Manipulator, params: dict[str, Any]) -> None:
         self.robot = robot
         self.hand = robot.arm_param(params, key="hand")
         if self.hand in robot.hands.grasps:
             raise GoalError("hand_unavailable", reason="the hand holds something", hand=self.hand)
-        self.remaining = robot.dry_seconds
+        self.remaining = robot.hands.dry_seconds
 
     def tick(self, dt: float) -> bool:
         self.remaining -= dt

@@ -17,6 +17,7 @@ from typing import TYPE_CHECKING, Any
 
 import pybullet as p
 
+from .gripper import Grasp
 from .values import InjectedFault
 from .world import MODELS, read_json
 
@@ -123,8 +124,8 @@ class FaultInjector:
         self.perception = PerceptionNoise(float(s["pose_noise_m"]), float(s["yaw_noise_rad"]), float(s["misdetection"]))
         self.sticky: dict[str, bool] = {}
         self._pulled: dict[str, bool] = {}
-        sim.robot.grasp_hooks.append(self._on_grasp)
-        sim.robot.dry_seconds = float(profile.settings["wet_gripper"]["dry_s"])
+        sim.robot.hands.grasp_hooks.append(self._on_grasp)
+        sim.robot.hands.dry_seconds = float(profile.settings["wet_gripper"]["dry_s"])
 
     def record(self, kind: str, **detail: Any) -> None:
         """Log one injected fault at the current time."""
@@ -184,8 +185,8 @@ class FaultInjector:
         sim.obstacles.add(obj.body)
         self.record("blocked_passage", position=[x, y], object=obj.name)
 
-    def _on_grasp(self, hand: str, body: int) -> None:
-        grasp = self.sim.robot.hands.grasps[hand]
+    def _on_grasp(self, hand: str, grasp: Grasp) -> None:
+        """A grasp hook: schedule a slip of a grasped object."""
         if grasp.articulated:
             return
         if self._chance("slip"):

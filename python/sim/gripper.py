@@ -8,9 +8,13 @@ creep along the closing axis while the base drove); a holding hand reports both 
 or drawer handle is held by a point constraint, so the door turns about its own hinge as
 the hand pulls. Opening the fingers removes the constraint and the body falls under
 physics. A wet gripper holds nothing (the grasp slips) until it is dried.
+
+The hands publish `grasp_hooks`, called with every new grasp: the fault injector's slip
+schedule attaches there.
 """
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import pybullet as p
@@ -18,6 +22,7 @@ import pybullet as p
 from .robot_model import ARMS, GRASP_OFFSET, RobotModel
 
 FINGER_FORCE = 25.0
+DRY_SECONDS = 3.0
 
 
 @dataclass
@@ -35,11 +40,13 @@ class Grasp:
 
 @dataclass
 class Hands:
-    """Grasp state of both hands."""
+    """Grasp state of both hands; whether each is wet, and how long drying one takes."""
 
     robot: RobotModel
     grasps: dict[str, Grasp] = field(default_factory=dict)
     wet: dict[str, bool] = field(default_factory=lambda: {arm: False for arm in ARMS})
+    dry_seconds: float = DRY_SECONDS
+    grasp_hooks: list[Callable[[str, Grasp], None]] = field(default_factory=list)
 
     @property
     def client(self) -> int:
@@ -77,7 +84,7 @@ class Hands:
         return grasp.body if grasp is not None and not grasp.articulated else None
 
     def hold(self, hand: str, body: int, link: int, articulated: bool, time: float) -> Grasp:
-        """Fix what both fingers touch to the wrist."""
+        """Fix what both fingers touch to the wrist; then tell the grasp hooks."""
         robot = self.robot
         wrist = robot.link_pose(robot.arms[hand].wrist)
         inv_pos, inv_orn = p.invertTransform(wrist.position, wrist.orientation, physicsClientId=self.client)
@@ -106,6 +113,8 @@ class Hands:
             relative = (tuple(rel_pos), tuple(rel_orn))
         grasp = Grasp(body, link, cid, relative, articulated, time)
         self.grasps[hand] = grasp
+        for hook in self.grasp_hooks:
+            hook(hand, grasp)
         return grasp
 
     def release(self, hand: str, restore: bool = True) -> Grasp | None:

@@ -4,11 +4,15 @@ Goals run on channels (base, each arm, each hand, camera). A new base or camera 
 preempts the running one; an arm or hand that is busy refuses a new goal with
 hand_unavailable. A hand that loses what it held (a slip) fails the goals that were moving
 it with entity_lost.
+
+The robot stands in the scene (scene.py: the client, the bodies and their names, the
+clock, the generator) and knows nothing above it. Its controllers reach it through the
+interfaces they declare (`base.Chassis`, `controllers.Manipulator`).
 """
 from __future__ import annotations
 
 import math
-from typing import TYPE_CHECKING, Any, Callable
+from typing import Any, Callable
 
 import numpy as np
 import pybullet as p
@@ -21,13 +25,10 @@ from .goals import Failure, GoalError, GoalHandle
 from .gripper import Hands
 from .navigation import FloorGrid, box_rectangles
 from .robot_model import ARMS, RobotModel
-from .values import CameraState, Pose2D, RobotState
+from .scene import Scene
+from .values import CameraState, LinkPose, Pose2D, RobotState
 
 IDLE_TOLERANCE = 0.05  # rad: an arm this close to its idle pose counts as idle
-
-if TYPE_CHECKING:
-    from .sim import Sim
-
 ZOOM_LIMITS = (1.0, 4.0)
 HANDLE_REACH = 0.1     # m from the middle of a handle bar within which a grip holds it
 
@@ -52,22 +53,21 @@ class Robot:
         "arm_pose": ArmGoal.pose, "arms_pose": ArmsGoal, "wrist_turn": ArmGoal.wrists, "gripper": GripperGoal,
         "camera": CameraGoal, "gripper_dry": DryGoal}
 
-    def __init__(self, sim: Sim, start: tuple[float, float, float]) -> None:
-        self.sim = sim
-        self.client = sim.client
-        self.model = RobotModel(sim.client, str(sim.world.robot_model), start)
+    def __init__(self, scene: Scene, start: tuple[float, float, float]) -> None:
+        self.scene = scene
+        self.client = scene.client
+        self.model = RobotModel(scene.client, str(scene.world.robot_model), start)
         self.hands = Hands(self.model)
-        self.kinematics = ArmKinematics(self.model, lambda: set(self.static_bodies), self.hands, sim.rng)
-        self.floor = sim.floor
-        self.static_bodies = set(sim.kitchen.static_bodies())
+        self.kinematics = ArmKinematics(self.model, lambda: set(self.static_bodies), self.hands, scene.rng)
+        self.floor = scene.floor
+        self.static_bodies = set(scene.kitchen.static_bodies())
+        self.obstacles = scene.obstacles
         self.zoom = 1.0
-        self.dry_seconds = 3.0
         self._base = Pose2D(*start)
         self._base_velocity = (0.0, 0.0, 0.0)
         self.running: dict[str, tuple[GoalHandle, Any]] = {}
         self._floor_grid: tuple[tuple, FloorGrid] | None = None
         self.tails: dict[str, Any] = {}
-        self.grasp_hooks: list[Callable[[str, int], None]] = []
         for arm in ARMS:
             self.model.set_arm(arm, model.IDLE)
             drive_arm(self.model, arm, np.array(model.IDLE))
@@ -84,7 +84,7 @@ class Robot:
         params = dict(params or {})
         if goal not in self.GOALS:
             raise ValueError(f"unknown basic goal {goal!r} (one of {', '.join(self.GOALS)})")
-        handle = GoalHandle(goal, params, self.sim.time)
+        handle = GoalHandle(goal, params, self.scene.time)
         channels = _channels(goal, params)
         for channel in channels:
             # A goal cancelled earlier in this control tick ends now, not at the next step:
@@ -92,15 +92,15 @@ class Robot:
             if channel in self.running and self.running[channel][0].cancelled:
                 cancelled = self.running[channel][0]
                 self._end(cancelled)
-                cancelled.succeed(self.sim.time, cancelled=True)
+                cancelled.succeed(self.scene.time, cancelled=True)
         busy = [c for c in channels if c in self.running and c.startswith(("arm", "hand"))]
         if busy:
-            handle.fail(self.sim.time, Failure("hand_unavailable", {"reason": "busy", "channel": busy[0]}))
+            handle.fail(self.scene.time, Failure("hand_unavailable", {"reason": "busy", "channel": busy[0]}))
             return handle
         try:
             controller = self.GOALS[goal](self, params)
         except GoalError as error:
-            handle.fail(self.sim.time, error.failure)
+            handle.fail(self.scene.time, error.failure)
             return handle
         except (KeyError, TypeError, ValueError) as error:
             raise ValueError(f"bad parameters for {goal}: {error}") from error
@@ -123,22 +123,22 @@ class Robot:
             seen.add(id(handle))
             if handle.cancelled:
                 self._end(handle)
-                handle.succeed(self.sim.time, cancelled=True)
+                handle.succeed(self.scene.time, cancelled=True)
                 continue
             try:
                 finished = controller.tick(dt)
             except GoalError as error:
                 self._end(handle)
                 self._stop(channel)
-                handle.fail(self.sim.time, error.failure)
+                handle.fail(self.scene.time, error.failure)
                 continue
             if finished:
                 self._end(handle)
-                handle.succeed(self.sim.time, **controller.result())
+                handle.succeed(self.scene.time, **controller.result())
             elif getattr(controller, "finished", False):
                 self._end(handle)
                 self.tails[channel] = controller
-                handle.succeed(self.sim.time, **controller.result())
+                handle.succeed(self.scene.time, **controller.result())
 
     def _end(self, handle: GoalHandle) -> None:
         for channel in [c for c, (h, _) in self.running.items() if h is handle]:
@@ -162,7 +162,7 @@ class Robot:
                 handle, _ = self.running[channel]
                 self._end(handle)
                 self._stop(channel)
-                handle.fail(self.sim.time, Failure("entity_lost", {"reason": reason, "hand": hand}))
+                handle.fail(self.scene.time, Failure("entity_lost", {"reason": reason, "hand": hand}))
 
     # --- helpers the controllers use ---------------------------------------------------
     def arm_param(self, params: dict[str, Any], key: str = "arm") -> str:
@@ -193,12 +193,12 @@ class Robot:
                    avoid: tuple[tuple[float, float, float, float], ...] = ()) -> FloorGrid:
         """The floor plan now: furniture at its current articulation, obstacles, extra bodies,
         and the rectangles [x, y, half_x, half_y] a goal asks to avoid."""
-        boxes = [b for b in self.sim.builder.boxes if b.body in self.static_bodies or b.body in self.sim.obstacles]
-        doors = frozenset((part.body, part.joint) for part in self.sim.kitchen.parts.values()
+        boxes = [b for b in self.scene.builder.boxes if b.body in self.static_bodies or b.body in self.obstacles]
+        doors = frozenset((part.body, part.joint) for part in self.scene.kitchen.parts.values()
                           if part.kind == "revolute")
         rects = box_rectangles(self.client, boxes, swinging=doors)
         for body in extra:
-            if body not in self.static_bodies and body not in self.sim.obstacles:
+            if body not in self.static_bodies and body not in self.obstacles:
                 lo, hi = p.getAABB(body, physicsClientId=self.client)
                 centre = np.array([(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2])
                 rects.append((centre, np.diag([(hi[0] - lo[0]) / 2, (hi[1] - lo[1]) / 2])))
@@ -208,21 +208,21 @@ class Robot:
         if self._floor_grid is None or self._floor_grid[0] != key:
             # The clearance grid costs a pass over the floor a box; the floor plan changes
             # only when a door, a drawer or an obstacle moves.
-            self._floor_grid = (key, FloorGrid(self.sim.world.room_size, rects))
+            self._floor_grid = (key, FloorGrid(self.scene.world.room_size, rects))
         return self._floor_grid[1]
 
     def hands_held(self) -> set[int]:
         return {g.body for g in self.hands.grasps.values()}
 
     def body_name(self, body: int) -> str:
-        return self.sim.body_name(body)
+        return self.scene.body_name(body)
 
     def grasp(self, hand: str, body: int, link: int) -> str:
         """Both fingers stalled on (body, link): hold it unless the gripper is wet."""
-        name = self.sim.body_name(body)
+        name = self.scene.body_name(body)
         if self.hands.wet[hand]:
             raise GoalError("grip_failure", reason="the object slips out of the wet gripper", hand=hand, wet=True)
-        part = next((part for part in self.sim.kitchen.parts.values() if part.body == body), None)
+        part = next((part for part in self.scene.kitchen.parts.values() if part.body == body), None)
         articulated = part is not None
         if body in self.static_bodies and not articulated:
             raise GoalError("grip_failure", reason="cannot hold fixed furniture", body=name)
@@ -230,12 +230,10 @@ class Robot:
             # a door or drawer is held by its handle bar; fingers closed on its shelf or
             # bottom (reaching past a fork that was not there) hold nothing
             grip = self.model.grasp_pose(hand).position
-            if math.dist(grip, self.sim.handle_position(part.name)) > HANDLE_REACH:
+            if math.dist(grip, self.scene.handle_position(part.name)) > HANDLE_REACH:
                 raise GoalError("grip_failure", reason="the fingers closed on furniture, not on its handle",
                                 hand=hand, body=name)
-        self.hands.hold(hand, body, link, articulated, self.sim.time)
-        for hook in self.grasp_hooks:
-            hook(hand, body)
+        self.hands.hold(hand, body, link, articulated, self.scene.time)
         return name
 
     def release(self, hand: str) -> None:
@@ -248,6 +246,10 @@ class Robot:
     def drive_camera(self, pan: float, tilt: float) -> None:
         p.setJointMotorControlArray(self.model.body, [self.model.pan, self.model.tilt], p.POSITION_CONTROL,
                                     targetPositions=[pan, tilt], forces=[20.0, 20.0], physicsClientId=self.client)
+
+    def camera_pose(self) -> LinkPose:
+        """World pose of the camera's optical frame (+x is the viewing direction)."""
+        return self.model.camera_pose()
 
     def camera_state(self) -> CameraState:
         pan, tilt = self.model.joint_positions([self.model.pan, self.model.tilt])
@@ -268,6 +270,6 @@ class Robot:
             touch[arm] = self.hands.touch(arm)
         vx, vy, w = self._base_velocity
         base_moving = "base" in self.running or "base" in self.tails or math.hypot(vx, vy) > 1e-4 or abs(w) > 1e-4
-        return RobotState(time=self.sim.time, base=self._base, base_velocity=self._base_velocity,
+        return RobotState(time=self.scene.time, base=self._base, base_velocity=self._base_velocity,
                           base_moving=base_moving, joints=joints, arm_moving=moving, fingers=fingers, touch=touch,
                           camera=self.camera_state(), hands=hands, idle=idle, wet=dict(self.hands.wet))

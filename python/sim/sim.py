@@ -41,7 +41,7 @@ class Sim:
         self.rng, self.floor, self.obstacles = scene.rng, scene.floor, scene.obstacles
         self.step_seconds = 0.0  # wall time inside stepSimulation, for the overhead benchmark
         self.oracle_seconds = 0.0  # wall time answering the knowledge base's geometric questions
-        self.robot = Robot(self, self.world.robot_start)
+        self.robot = Robot(scene, self.world.robot_start)
         scene.name_body(self.robot.model.body, "robot")
         self.processes = Processes(self)
         self.camera = Camera(self)
