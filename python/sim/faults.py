@@ -7,22 +7,25 @@ Faults (keys of the profile; python/sim/README.md lists the defaults):
   wet_gripper      a hand is wet at the start: its grasps slip until `gripper_dry`
   littered_spot    an extra object on a cover location of the table
   blocked_passage  an obstacle on the floor at one of the given positions
+
+The injector changes the scene itself (objects, obstacles, door motors) and acts on the
+robot and the camera only through what they publish: the hands' grasp hooks and drying
+time, the camera's pose noise and misdetection hooks (`Holding`, `Sensor`).
 """
 from __future__ import annotations
 
 import copy
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import Any, Protocol
 
 import pybullet as p
 
-from .gripper import Grasp
-from .values import InjectedFault
+from .gripper import Grasp, Hands
+from .scene import Scene
+from .values import InjectedFault, PoseNoise
 from .world import MODELS, read_json
-
-if TYPE_CHECKING:
-    from .sim import Sim
 
 DEFAULT_PATH = MODELS / "faults" / "default.json"
 SCHEMA: dict[str, dict[str, type | tuple[type, ...]]] = {
@@ -45,13 +48,6 @@ NONE: dict[str, dict[str, Any]] = {
 
 class FaultProfileError(ValueError):
     """A fault profile that cannot be used; names the file and the entry."""
-
-
-@dataclass(frozen=True)
-class PerceptionNoise:
-    pose_noise_m: float
-    yaw_noise_rad: float
-    misdetection: float
 
 
 @dataclass(frozen=True)
@@ -113,76 +109,94 @@ class FaultProfile:
         return FaultProfile(settings, self.source + "+overrides")
 
 
-class FaultInjector:
-    """Injects the faults of a profile into one Sim and logs them."""
+class Holding(Protocol):
+    """What the injector needs of the robot: its hands, and a way to make one lose what it holds."""
 
-    def __init__(self, sim: Sim, profile: FaultProfile) -> None:
-        self.sim = sim
+    hands: Hands
+
+    def lose(self, hand: str, reason: str) -> None: ...
+
+
+class Sensor(Protocol):
+    """What the injector needs of the camera: its pose noise and its misdetection hooks."""
+
+    pose_noise: PoseNoise
+    misdetection_hooks: list[Callable[[str], bool]]
+
+
+class FaultInjector:
+    """Injects the faults of a profile into one scene, its robot and its camera, and logs them."""
+
+    def __init__(self, scene: Scene, robot: Holding, camera: Sensor, profile: FaultProfile) -> None:
+        self.scene = scene
+        self.robot = robot
         self.profile = profile
         self.log: list[InjectedFault] = []
         s = profile.settings["perception"]
-        self.perception = PerceptionNoise(float(s["pose_noise_m"]), float(s["yaw_noise_rad"]), float(s["misdetection"]))
+        self.misdetection = float(s["misdetection"])
         self.sticky: dict[str, bool] = {}
         self._pulled: dict[str, bool] = {}
-        sim.robot.hands.grasp_hooks.append(self._on_grasp)
-        sim.robot.hands.dry_seconds = float(profile.settings["wet_gripper"]["dry_s"])
+        robot.hands.grasp_hooks.append(self._on_grasp)
+        robot.hands.dry_seconds = float(profile.settings["wet_gripper"]["dry_s"])
+        camera.pose_noise = PoseNoise(float(s["pose_noise_m"]), float(s["yaw_noise_rad"]))
+        camera.misdetection_hooks.append(self._misdetects)
 
     def record(self, kind: str, **detail: Any) -> None:
         """Log one injected fault at the current time."""
-        self.log.append(InjectedFault(kind, self.sim.time, detail))
+        self.log.append(InjectedFault(kind, self.scene.time, detail))
 
     def _chance(self, kind: str) -> bool:
-        return bool(self.sim.rng.random() < float(self.profile.settings[kind]["probability"]))
+        return bool(self.scene.rng.random() < float(self.profile.settings[kind]["probability"]))
 
     def inject_at_start(self) -> None:
         """Faults that are part of the world from the beginning, in a fixed order."""
-        sim, settings = self.sim, self.profile.settings
+        scene, settings = self.scene, self.profile.settings
         for door in settings["sticky_door"]["doors"]:
-            if door in sim.kitchen.parts and self._chance("sticky_door"):
+            if door in scene.kitchen.parts and self._chance("sticky_door"):
                 self.stick(door)
         for hand in ("left", "right"):
             if self._chance("wet_gripper"):
-                sim.robot.hands.wet[hand] = True
+                self.robot.hands.wet[hand] = True
                 self.record("wet_gripper", hand=hand)
         if self._chance("littered_spot"):
             self.litter()
         passage = settings["blocked_passage"]
         if passage["positions"] and self._chance("blocked_passage"):
-            x, y = passage["positions"][int(sim.rng.integers(len(passage["positions"])))]
+            x, y = passage["positions"][int(scene.rng.integers(len(passage["positions"])))]
             self.block(float(x), float(y))
 
     def stick(self, door: str) -> None:
         """Make a door or drawer hold fast until the first pull on it has ended."""
-        part = self.sim.kitchen.parts[door]
+        part = self.scene.kitchen.parts[door]
         p.setJointMotorControl2(part.body, part.joint, p.VELOCITY_CONTROL, targetVelocity=0.0, force=1e5,
-                                physicsClientId=self.sim.client)
+                                physicsClientId=self.scene.client)
         self.sticky[door] = True
         self._pulled[door] = False
         self.record("sticky_door", door=door)
 
     def litter(self) -> None:
         """Put an extra object on the cover location of a random seat of a table."""
-        sim, entry = self.sim, self.profile.settings["littered_spot"]
-        seats = [(f, seat) for f in sim.world.furniture if f.type == "table" for seat in f.raw.get("seats", [])]
+        scene, entry = self.scene, self.profile.settings["littered_spot"]
+        seats = [(f, seat) for f in scene.world.furniture if f.type == "table" for seat in f.raw.get("seats", [])]
         if not seats:
             return
-        table, seat = seats[int(sim.rng.integers(len(seats)))]
+        table, seat = seats[int(scene.rng.integers(len(seats)))]
         x, y, _ = table.pose
         d, w, h = table.size
         side = seat["side"]
         offset = {"-y": (0.0, -w / 2 + 0.15), "+y": (0.0, w / 2 - 0.15), "-x": (-d / 2 + 0.15, 0.0),
                   "+x": (d / 2 - 0.15, 0.0)}[side]
         name = f"litter_{len(self.log)}"
-        sim.add_object(name, entry["type"], (x + offset[0], y + offset[1], h + 0.002), 0.0, entry["colour"],
+        scene.add_object(name, entry["type"], (x + offset[0], y + offset[1], h + 0.002), 0.0, entry["colour"],
                        entry["status"])
         self.record("littered_spot", seat=seat["name"], object=name, position=[x + offset[0], y + offset[1]])
 
     def block(self, x: float, y: float) -> None:
         """Put an obstacle on the floor at (x, y)."""
-        sim = self.sim
+        scene = self.scene
         kind = self.profile.settings["blocked_passage"]["type"]
-        obj = sim.add_object(f"obstacle_{len(self.log)}", kind, (x, y, 0.001))
-        sim.obstacles.add(obj.body)
+        obj = scene.add_object(f"obstacle_{len(self.log)}", kind, (x, y, 0.001))
+        scene.obstacles.add(obj.body)
         self.record("blocked_passage", position=[x, y], object=obj.name)
 
     def _on_grasp(self, hand: str, grasp: Grasp) -> None:
@@ -191,24 +205,31 @@ class FaultInjector:
             return
         if self._chance("slip"):
             lo, hi = self.profile.settings["slip"]["delay_s"]
-            grasp.slip_at = self.sim.time + float(self.sim.rng.uniform(lo, hi))
+            grasp.slip_at = self.scene.time + float(self.scene.rng.uniform(lo, hi))
+
+    def _misdetects(self, what: str) -> bool:
+        """A misdetection hook: whether the camera misses a thing it sees (logged)."""
+        if self.misdetection > 0 and self.scene.rng.random() < self.misdetection:
+            self.record("misdetection", what=what)
+            return True
+        return False
 
     def tick(self, dt: float) -> None:
         """Let scheduled slips happen; free sticky doors after their first pull."""
-        sim = self.sim
-        for hand, grasp in list(sim.robot.hands.grasps.items()):
-            if grasp.slip_at is not None and sim.time >= grasp.slip_at:
-                name = sim.body_name(grasp.body)
-                sim.robot.lose(hand, "slipped")
+        scene, hands = self.scene, self.robot.hands
+        for hand, grasp in list(hands.grasps.items()):
+            if grasp.slip_at is not None and scene.time >= grasp.slip_at:
+                name = scene.body_name(grasp.body)
+                self.robot.lose(hand, "slipped")
                 self.record("slip", hand=hand, object=name)
         for door, stuck in self.sticky.items():
             if not stuck:
                 continue
-            part = sim.kitchen.parts[door]
-            held = any(g.articulated and g.body == part.body for g in sim.robot.hands.grasps.values())
+            part = scene.kitchen.parts[door]
+            held = any(g.articulated and g.body == part.body for g in hands.grasps.values())
             if held:
                 self._pulled[door] = True
             elif self._pulled[door]:
                 self.sticky[door] = False
                 p.setJointMotorControl2(part.body, part.joint, p.VELOCITY_CONTROL, targetVelocity=0.0, force=2.0,
-                                        physicsClientId=sim.client)
+                                        physicsClientId=scene.client)

@@ -5,35 +5,60 @@ view frustum and a ray from the camera reaches it first (rayTestBatch). A closed
 the worktop over a closed drawer stops the rays, so what is inside stays hidden. Percepts
 carry no identity for objects (the knowledge base associates them); furniture parts and
 devices of the semantic map come with their name and state.
+
+The camera looks from the robot's mast (`Mast`) into the scene and asks the processes
+(`DeviceStates`) what it cannot see in the geometry: whether a device is on, whether a pot
+boils. The fault injector acts through what the camera publishes: `pose_noise`, and
+`misdetection_hooks` that may drop a visible thing.
 """
 from __future__ import annotations
 
 import math
-from typing import TYPE_CHECKING, Any
+from collections.abc import Callable
+from typing import Any, Protocol
 
 import numpy as np
 import pybullet as p
 
 from .objects import SimObject
-from .values import Percept, Pose
-
-if TYPE_CHECKING:
-    from .sim import Sim
+from .scene import Scene
+from .values import LinkPose, Percept, Pose, PoseNoise
 
 FOV_DEG = 60.0
 ASPECT = 4.0 / 3.0
 NEAR, FAR = 0.1, 6.0
 
 
+class Mast(Protocol):
+    """What the camera needs of the robot that carries it: where it looks from, and its zoom."""
+
+    zoom: float
+
+    def camera_pose(self) -> LinkPose: ...
+
+
+class DeviceStates(Protocol):
+    """What the camera needs of the processes: the states it reports but cannot see."""
+
+    def is_on(self, device: str) -> bool: ...
+
+    def boiling(self, obj: SimObject) -> bool: ...
+
+
 class Camera:
     """The simulated camera: frustum, occlusion rays, noise, percept building."""
 
-    def __init__(self, sim: Sim) -> None:
-        self.sim = sim
-        self.client = sim.client
+    def __init__(self, scene: Scene, mast: Mast, devices: DeviceStates) -> None:
+        self.scene = scene
+        self.mast = mast
+        self.devices = devices
+        self.client = scene.client
+        self.pose_noise = PoseNoise(0.0, 0.0)
+        # Each asked, in order, of every visible thing by name; True drops it from the percepts.
+        self.misdetection_hooks: list[Callable[[str], bool]] = []
 
     def _frame(self) -> tuple[np.ndarray, np.ndarray]:
-        pose = self.sim.robot.model.camera_pose()
+        pose = self.mast.camera_pose()
         rot = np.array(p.getMatrixFromQuaternion(pose.orientation, physicsClientId=self.client)).reshape(3, 3)
         return np.array(pose.position), rot
 
@@ -43,7 +68,7 @@ class Camera:
         depth = local[0]
         if not NEAR <= depth <= FAR:
             return False
-        half_v = math.radians(FOV_DEG / self.sim.robot.zoom) / 2
+        half_v = math.radians(FOV_DEG / self.mast.zoom) / 2
         half_h = math.atan(math.tan(half_v) * ASPECT)
         return abs(local[1]) <= depth * math.tan(half_h) and abs(local[2]) <= depth * math.tan(half_v)
 
@@ -106,47 +131,44 @@ class Camera:
 
     def perceive(self) -> list[Percept]:
         """Percepts of the visible objects and named parts, in a stable order."""
-        sim = self.sim
-        noise = sim.faults.perception
+        scene = self.scene
         targets: list[tuple[np.ndarray, int, int | None]] = []
         owners: list[tuple[str, str]] = []
-        for name in sorted(sim.objects):
-            for target in self._object_targets(sim.objects[name]):
+        for name in sorted(scene.objects):
+            for target in self._object_targets(scene.objects[name]):
                 targets.append(target)
                 owners.append(("object", name))
-        for name in sorted(sim.kitchen.parts):
-            part = sim.kitchen.parts[name]
-            targets.append((np.array(sim.handle_position(name)), part.body, part.joint))
+        for name in sorted(scene.kitchen.parts):
+            part = scene.kitchen.parts[name]
+            targets.append((np.array(scene.handle_position(name)), part.body, part.joint))
             owners.append(("part", name))
-        for name in sorted(sim.kitchen.devices):
-            device = sim.kitchen.devices[name]
+        for name in sorted(scene.kitchen.devices):
+            device = scene.kitchen.devices[name]
             pos, _ = p.getBasePositionAndOrientation(device.switch, physicsClientId=self.client)
             targets.append((np.array(pos) + np.array([0.0, 0.0, 0.025]), device.switch, None))
             owners.append(("device", name))
         seen: dict[tuple[str, str], bool] = {}
         for owner, ok in zip(owners, self.visible_points(targets)):
             seen[owner] = seen.get(owner, False) or ok
+        noise = self.pose_noise
         percepts = []
         for (kind, name), ok in seen.items():
-            if not ok:
+            if not ok or any(dropped(name) for dropped in self.misdetection_hooks):
                 continue
-            if noise.misdetection > 0 and sim.rng.random() < noise.misdetection:
-                sim.faults.record("misdetection", what=name)
-                continue
-            percepts.append(self._percept(kind, name, noise.pose_noise_m, noise.yaw_noise_rad))
+            percepts.append(self._percept(kind, name, noise.position_m, noise.yaw_rad))
         return percepts
 
     def _noisy(self, pos: Any, yaw: float, sigma: float, sigma_yaw: float) -> Pose:
-        rng = self.sim.rng
+        rng = self.scene.rng
         dx, dy, dz = rng.normal(0.0, sigma, 3) if sigma > 0 else (0.0, 0.0, 0.0)
         dyaw = float(rng.normal(0.0, sigma_yaw)) if sigma_yaw > 0 else 0.0
         yaw = math.atan2(math.sin(yaw + dyaw), math.cos(yaw + dyaw))
         return Pose(float(pos[0] + dx), float(pos[1] + dy), float(pos[2] + dz), yaw)
 
     def _percept(self, kind: str, name: str, sigma: float, sigma_yaw: float) -> Percept:
-        sim = self.sim
+        scene = self.scene
         if kind == "object":
-            obj = sim.objects[name]
+            obj = scene.objects[name]
             pos, orn = p.getBasePositionAndOrientation(obj.body, physicsClientId=self.client)
             yaw = p.getEulerFromQuaternion(orn, physicsClientId=self.client)[2]
             props: dict[str, Any] = {"status": obj.status}
@@ -155,20 +177,20 @@ class Camera:
             if obj.type.is_container:
                 props["content"] = sorted(k for k, v in obj.content.items() if v > 1e-4)
                 props["fill_level"] = round(obj.fill_level, 3)
-                props["boiling"] = sim.processes.boiling(obj)
+                props["boiling"] = self.devices.boiling(obj)
             # A percept locates the middle of what is seen, not the body frame at its bottom.
             centre = (pos[0], pos[1], pos[2] + obj.type.height / 2)
             return Percept(obj.type.name, self._noisy(centre, yaw, sigma, sigma_yaw), props)
         if kind == "part":
-            part = sim.kitchen.parts[name]
-            value = sim.part_position(name)
+            part = scene.kitchen.parts[name]
+            value = scene.part_position(name)
             props = {"opening": value} if part.kind == "prismatic" else {"angle": value}
             kind_name = "drawer" if part.kind == "prismatic" else "door"
-            x, y, z = sim.handle_position(name)
+            x, y, z = scene.handle_position(name)
             return Percept(kind_name, self._noisy((x, y, z), 0.0, sigma, 0.0), props, name=name)
-        device = sim.kitchen.devices[name]
+        device = scene.kitchen.devices[name]
         x, y, z = device.position
-        return Percept(device.kind, self._noisy((x, y, z), 0.0, sigma, 0.0), {"on": sim.processes.is_on(name)},
+        return Percept(device.kind, self._noisy((x, y, z), 0.0, sigma, 0.0), {"on": self.devices.is_on(name)},
                        name=name)
 
     def render(self, width: int, height: int) -> np.ndarray:
@@ -176,7 +198,7 @@ class Camera:
         origin, rot = self._frame()
         target = origin + rot[:, 0]
         view = p.computeViewMatrix(origin.tolist(), target.tolist(), rot[:, 2].tolist(), physicsClientId=self.client)
-        proj = p.computeProjectionMatrixFOV(FOV_DEG / self.sim.robot.zoom, width / height, NEAR, FAR,
+        proj = p.computeProjectionMatrixFOV(FOV_DEG / self.mast.zoom, width / height, NEAR, FAR,
                                             physicsClientId=self.client)
         image = p.getCameraImage(width, height, view, proj, renderer=p.ER_TINY_RENDERER, physicsClientId=self.client)
         rgba = np.reshape(np.asarray(image[2], dtype=np.uint8), (height, width, 4))

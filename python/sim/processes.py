@@ -6,19 +6,20 @@ what stands on it (lumped heat capacity, linear losses); water boils at boil_c a
 evaporates with the surplus power; pasta in boiling water cooks after pasta_cook_s; a
 container tipped past pour_tilt_rad pours from its lowest rim point into the container
 underneath (a colander keeps the pasta and lets the water through), or spills.
+
+The processes read the scene's objects and devices and the robot's fingertips and wrists
+(what presses a switch); perception asks them `is_on` and `boiling`.
 """
 from __future__ import annotations
 
 import math
-from typing import TYPE_CHECKING
 
 import numpy as np
 import pybullet as p
 
 from .objects import SimObject
-
-if TYPE_CHECKING:
-    from .sim import Sim
+from .robot_model import RobotModel
+from .scene import Scene
 
 EVERY = 8
 WATER_HEAT = 4186.0
@@ -31,12 +32,13 @@ POT_MAX_C = 250.0
 class Processes:
     """Device switches and the content model of every container."""
 
-    def __init__(self, sim: Sim) -> None:
-        self.sim = sim
-        self.client = sim.client
-        self.config = sim.world.processes
-        self.on: dict[str, bool] = {name: False for name in sim.kitchen.devices}
-        self._pressed: dict[str, bool] = {name: False for name in sim.kitchen.devices}
+    def __init__(self, scene: Scene, robot: RobotModel) -> None:
+        self.scene = scene
+        self.robot = robot
+        self.client = scene.client
+        self.config = scene.world.processes
+        self.on: dict[str, bool] = {name: False for name in scene.kitchen.devices}
+        self._pressed: dict[str, bool] = {name: False for name in scene.kitchen.devices}
         self._counter = 0
         self.spilled = 0.0
 
@@ -55,20 +57,20 @@ class Processes:
         step = dt * EVERY
         self._switches()
         frames = {name: p.getBasePositionAndOrientation(obj.body, physicsClientId=self.client)
-                  for name, obj in self.sim.objects.items() if obj.type.is_container}
-        for name, device in self.sim.kitchen.devices.items():
+                  for name, obj in self.scene.objects.items() if obj.type.is_container}
+        for name, device in self.scene.kitchen.devices.items():
             if device.kind == "tap" and self.on[name]:
                 self._tap(step, frames, name)
         heated = self._heated(frames)
         for name in frames:
-            obj = self.sim.objects[name]
+            obj = self.scene.objects[name]
             self._thermal(obj, heated.get(name, 0.0), step)
             self._pour(obj, frames, step)
 
     def _switches(self) -> None:
-        robot = self.sim.robot.model
+        robot = self.robot
         fingers = {f for arm in robot.arms.values() for f in arm.fingers} | {arm.wrist for arm in robot.arms.values()}
-        for name, device in self.sim.kitchen.devices.items():
+        for name, device in self.scene.kitchen.devices.items():
             contacts = p.getContactPoints(bodyA=robot.body, bodyB=device.switch, physicsClientId=self.client)
             pressed = any(c[3] in fingers for c in contacts)
             if pressed and not self._pressed[name]:
@@ -79,7 +81,7 @@ class Processes:
         """The upright container whose opening is below `point`."""
         best, best_z = None, -math.inf
         for name, (pos, orn) in frames.items():
-            obj = self.sim.objects[name]
+            obj = self.scene.objects[name]
             if name == exclude or self._tilt(orn) > 0.5:
                 continue
             top = pos[2] + obj.type.height
@@ -102,21 +104,21 @@ class Processes:
         self.spilled += amount - taken
 
     def _tap(self, step: float, frames: dict, name: str) -> None:
-        device = self.sim.kitchen.devices[name]
+        device = self.scene.kitchen.devices[name]
         target = self._upright_under(device.position, frames)
         amount = device.rate * step
         if target is None:
             self.spilled += amount
         else:
-            self._add(self.sim.objects[target], "water", amount)
+            self._add(self.scene.objects[target], "water", amount)
 
     def _heated(self, frames: dict) -> dict[str, float]:
         """Power (W) reaching each container standing on a switched-on hot plate."""
         out: dict[str, float] = {}
-        for name, device in self.sim.kitchen.devices.items():
+        for name, device in self.scene.kitchen.devices.items():
             if device.kind != "hot_plate" or not self.on[name]:
                 continue
-            spec = self.sim.world.furniture_named(name)
+            spec = self.scene.world.furniture_named(name)
             half = min(spec.size[0], spec.size[1]) / 2
             for obj_name, (pos, orn) in frames.items():
                 dz = pos[2] - device.position[2]
@@ -175,7 +177,7 @@ class Processes:
             if target is None:
                 self.spilled += moved
             else:
-                receiver = self.sim.objects[target]
+                receiver = self.scene.objects[target]
                 temperature = obj.temperature
                 self._add(receiver, stuff, moved)
                 if stuff == "water" and receiver.content.get("water", 0.0) > 0:

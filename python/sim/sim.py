@@ -38,14 +38,13 @@ class Sim:
         # The scene's parts that callers, tests and the ground-truth verification read.
         self.world, self.kitchen, self.objects, self.builder = scene.world, scene.kitchen, scene.objects, scene.builder
         self.dt = scene.dt
-        self.rng, self.floor, self.obstacles = scene.rng, scene.floor, scene.obstacles
         self.step_seconds = 0.0  # wall time inside stepSimulation, for the overhead benchmark
         self.oracle_seconds = 0.0  # wall time answering the knowledge base's geometric questions
         self.robot = Robot(scene, self.world.robot_start)
         scene.name_body(self.robot.model.body, "robot")
-        self.processes = Processes(self)
-        self.camera = Camera(self)
-        self.faults = FaultInjector(self, faults if faults is not None else FaultProfile.none())
+        self.processes = Processes(scene, self.robot.model)
+        self.camera = Camera(scene, self.robot, self.processes)
+        self.faults = FaultInjector(scene, self.robot, self.camera, faults if faults is not None else FaultProfile.none())
         self.faults.inject_at_start()
 
     @property

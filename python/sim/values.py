@@ -41,6 +41,14 @@ class LinkPose(NamedTuple):
     orientation: tuple[float, float, float, float]
 
 
+class PoseNoise(NamedTuple):
+    """The standard deviations of the Gaussian noise on a percept's position (m, each
+    axis) and yaw (rad)."""
+
+    position_m: float
+    yaw_rad: float
+
+
 class ContactPoint(NamedTuple):
     """The fields of a pybullet contact point the simulator reads."""
 
