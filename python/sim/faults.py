@@ -188,7 +188,7 @@ class FaultInjector:
                   "+x": (d / 2 - 0.15, 0.0)}[side]
         name = f"litter_{len(self.log)}"
         scene.add_object(name, entry["type"], (x + offset[0], y + offset[1], h + 0.002), 0.0, entry["colour"],
-                       entry["status"])
+                         entry["status"])
         self.record("littered_spot", seat=seat["name"], object=name, position=[x + offset[0], y + offset[1]])
 
     def block(self, x: float, y: float) -> None:

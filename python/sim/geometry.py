@@ -4,6 +4,9 @@ Plain Python types in and out (floats, str, bool), so that janus converts them w
 help. A question moves nothing but the robot: the kinematics put the arm joints they try
 back themselves, and a question from another base pose puts the base back after it (a
 PyBullet saveState of the whole kitchen costs more than the question).
+
+The oracle asks the robot (`Reacher`), the camera (`Viewer`) and the scene; the wall time
+of its answers goes to a callback (the simulator's `oracle_seconds`).
 """
 from __future__ import annotations
 
@@ -11,19 +14,19 @@ import contextlib
 import functools
 import time
 from collections.abc import Callable, Iterator
-from typing import TYPE_CHECKING, Any, TypeVar
+from typing import Any, Protocol, TypeVar
 
-from .arm import grasp_orientation
-
-if TYPE_CHECKING:
-    from .sim import Sim
+from .arm import ArmKinematics, grasp_orientation
+from .navigation import FloorGrid
+from .scene import Scene
+from .values import Pose2D
 
 Question = TypeVar("Question", bound=Callable[..., Any])
 
 
 def _timed(question: Question) -> Question:
-    """Count the wall time of an outermost question in the simulator's `oracle_seconds`
-    (the executive measures its own reasoning without the oracle's kinematics)."""
+    """Count the wall time of an outermost question through `spent` (into the simulator's
+    `oracle_seconds`: the executive measures its own reasoning without the oracle's kinematics)."""
     @functools.wraps(question)
     def ask(self: GeometryOracle, *args: Any, **kwargs: Any) -> Any:
         if self._asking:
@@ -34,15 +37,36 @@ def _timed(question: Question) -> Question:
             return question(self, *args, **kwargs)
         finally:
             self._asking = False
-            self.sim.oracle_seconds += time.perf_counter() - t0
+            self.spent(time.perf_counter() - t0)
     return ask  # type: ignore[return-value]
+
+
+class Reacher(Protocol):
+    """What the oracle needs of the robot: its arms' kinematics, its base, the floor plan."""
+
+    kinematics: ArmKinematics
+
+    def base_pose(self) -> Pose2D: ...
+
+    def set_base(self, x: float, y: float, yaw: float, velocity: tuple[float, float, float]) -> None: ...
+
+    def floor_grid(self) -> FloorGrid: ...
+
+
+class Viewer(Protocol):
+    """What the oracle needs of the camera."""
+
+    def visible_point(self, point: tuple[float, float, float]) -> bool: ...
 
 
 class GeometryOracle:
     """Reachability, free floor and visibility questions about the simulated kitchen."""
 
-    def __init__(self, sim: Sim) -> None:
-        self.sim = sim
+    def __init__(self, scene: Scene, robot: Reacher, camera: Viewer, spent: Callable[[float], None]) -> None:
+        self.scene = scene
+        self.robot = robot
+        self.camera = camera
+        self.spent = spent
         self._asking = False
 
     @_timed
@@ -72,7 +96,7 @@ class GeometryOracle:
 
     def _solvable(self, arm: str, point: tuple[float, float, float], grasp: str, collision_free: bool,
                   fingers_free: bool = False) -> bool:
-        robot = self.sim.robot
+        robot = self.robot
         if arm not in ("left", "right") or grasp not in ("top", "side"):
             return False
         yaw = robot.base_pose().yaw
@@ -90,7 +114,7 @@ class GeometryOracle:
     @contextlib.contextmanager
     def _base_at(self, x: float, y: float, yaw: float) -> Iterator[None]:
         """The robot's base teleported for a question, and back where it was, at rest, after it."""
-        robot = self.sim.robot
+        robot = self.robot
         here = robot.base_pose()
         robot.set_base(x, y, yaw, (0.0, 0.0, 0.0))
         try:
@@ -101,14 +125,14 @@ class GeometryOracle:
     @_timed
     def base_pose_free(self, x: float, y: float) -> bool:
         """Whether the base footprint at (x, y) is clear of furniture and obstacles."""
-        return self.sim.robot.floor_grid().free(float(x), float(y))
+        return self.robot.floor_grid().free(float(x), float(y))
 
     @_timed
     def visible(self, x: float, y: float, z: float) -> bool:
         """Whether the camera, as it points now, sees the point unobstructed."""
-        return self.sim.camera.visible_point((float(x), float(y), float(z)))
+        return self.camera.visible_point((float(x), float(y), float(z)))
 
     @_timed
     def handle_position(self, part: str) -> list[float]:
         """Where the handle of a door or drawer is now (for planning a grasp of it)."""
-        return [float(v) for v in self.sim.handle_position(part)]
+        return [float(v) for v in self.scene.handle_position(part)]

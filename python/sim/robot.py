@@ -7,7 +7,9 @@ it with entity_lost.
 
 The robot stands in the scene (scene.py: the client, the bodies and their names, the
 clock, the generator) and knows nothing above it. Its controllers reach it through the
-interfaces they declare (`base.Chassis`, `controllers.Manipulator`).
+interfaces they declare (`base.Chassis`, `controllers.Manipulator`); the camera
+(`perception.Mast`), the fault injector (`faults.Holding`) and the geometry oracle
+(`geometry.Reacher`) likewise.
 """
 from __future__ import annotations
 

@@ -5,6 +5,7 @@ PyBullet client, the kitchen's bodies and names, the clock and the one numpy Gen
 seeded from `seed`, so that the same seed gives the same run), the robot, the processes
 and the camera on it, then the fault injector and, on request, the geometry oracle, which
 act through the hooks and queries those publish. It steps them all at a fixed 1/240 s.
+No module of the package imports this one.
 """
 from __future__ import annotations
 
@@ -44,7 +45,8 @@ class Sim:
         scene.name_body(self.robot.model.body, "robot")
         self.processes = Processes(scene, self.robot.model)
         self.camera = Camera(scene, self.robot, self.processes)
-        self.faults = FaultInjector(scene, self.robot, self.camera, faults if faults is not None else FaultProfile.none())
+        profile = faults if faults is not None else FaultProfile.none()
+        self.faults = FaultInjector(scene, self.robot, self.camera, profile)
         self.faults.inject_at_start()
 
     @property
@@ -93,7 +95,10 @@ class Sim:
 
     def geometry(self) -> GeometryOracle:
         """The geometric oracle the knowledge base calls through janus."""
-        return GeometryOracle(self)
+        return GeometryOracle(self.scene, self.robot, self.camera, self._oracle_spent)
+
+    def _oracle_spent(self, seconds: float) -> None:
+        self.oracle_seconds += seconds
 
     def add_object(self, name: str, kind: str, position: tuple[float, float, float], yaw: float = 0.0,
                    colour: str | None = None, status: str = "clean") -> SimObject:
