@@ -74,6 +74,9 @@ robot_parameter(stir_aside, 0.25).            % the stirring hand drawn aside to
 robot_parameter(stir_aside_back, 0.2).        % ... and drawn back towards the robot (the arm's reach), m
 robot_parameter(camera_height, 1.45).
 robot_parameter(camera_behind_centre, 0.12).
+robot_parameter(camera_pan_limit, 2.5).            % rad either way (python/sim/README.md)
+robot_parameter(camera_tilt_range, [-0.4, 1.2]).  % rad, positive looks down
+robot_parameter(camera_clear_view_tilt, 1.0).  % rad: the floor nearer than this is hidden by the base
 robot_parameter(finger_velocity, 0.05).      % m/s
 robot_parameter(lift_height, 0.12).
 robot_parameter(lift_height_inside, 0.03).   % under a cupboard's board

@@ -189,8 +189,7 @@ free_working_pose(Part, Target, Pose) :-
 working_pose_candidate(Part, Target, Floor, Pose0, Pose0) :-
     floor_free_for(Part, Target, Floor, Pose0).
 working_pose_candidate(Part, Target, Floor, [X0, Y0, Yaw], Pose1) :-
-    member(Along-Back, [0.08-0.0, -0.08-0.0, 0.0-0.08, 0.16-0.0, -0.16-0.0,
-                        0.08-0.08, -0.08-0.08]),
+    working_pose_offset(Along, Back),
     X is X0 - sin(Yaw)*Along - cos(Yaw)*Back,
     Y is Y0 + cos(Yaw)*Along - sin(Yaw)*Back,
     Pose1 = [X, Y, Yaw],
@@ -198,6 +197,19 @@ working_pose_candidate(Part, Target, Floor, [X0, Y0, Yaw], Pose1) :-
     clear_of_open_doors(Pose1),
     (   door(Part), Target == open -> clear_of_door_opened(Pose1, Part) ; true ),
     handle_within_reach(Part, Pose1).
+
+%   working_pose_offset(-Along, -Back): the offsets tried from a working pose, nearest
+%   first: along the front up to 0.32 m either way (a thing fallen in front of a drawer
+%   takes the base's footprint for a good way), and up to 0.16 m back.
+working_pose_offset(Along, Back) :-
+    findall(D-(A-B),
+            ( member(A, [0.0, 0.08, -0.08, 0.16, -0.16, 0.24, -0.24, 0.32, -0.32]),
+              member(B, [0.0, 0.08, 0.16]),
+              A-B \== 0.0-0.0,
+              D is A*A + B*B ),
+            Offsets),
+    keysort(Offsets, Sorted),
+    member(_-(Along-Back), Sorted).
 
 floor_free_for(Part, Target, Floor, [X, Y|_]) :-
     base_free(Floor, X, Y),
@@ -247,18 +259,15 @@ pulled(Drawer, [X, Y, Z], [PX, PY, Z]) :-
 %!  drawer_push(+Drawer, -Hand, -Pose, -Start, -End, -Grasp) is det.
 %
 %   Push the drawer's front shut with the closed fingers of an empty hand, on the
-%   hand's side of the base, standing in front of the drawer where the floor is free
-%   (free_working_pose/3), clear of the front as it stands. A drawer pulled out further
+%   hand's side of the base (of two empty hands, the one nearer the front's middle),
+%   standing in front of the drawer where the floor is free (free_working_pose/3),
+%   clear of the front as it stands. A drawer pulled out further
 %   than the hand reaches from there is pushed as far as it reaches; it is seen not
 %   closed, and the next stroke starts nearer (entity_closed retries).
 %
 %   @throws plan_failure(hand_unavailable, Context) if neither hand is empty.
 
 drawer_push(Drawer, Hand, [BX, BY, Yaw], [SX, SY, Z], [EX, EY, Z], grasp(side, Yaw)) :-
-    (   heuristics:empty_hand(left) -> Hand = left
-    ;   heuristics:empty_hand(right) -> Hand = right
-    ;   heuristics:throw_failure(hand_unavailable, _{part: Drawer})
-    ),
     furniture_size(Drawer, [D, W|_]),
     furniture_pose(Drawer, [_, _, FYaw]),
     articulation_opening(Drawer, Opening),
@@ -266,7 +275,15 @@ drawer_push(Drawer, Hand, [BX, BY, Yaw], [SX, SY, Z], [EX, EY, Z], grasp(side, Y
     Face is D/2 + 0.023,
     free_working_pose(Drawer, closed, [BX, BY, _]),
     furniture_local(Drawer, BX, BY, BU, BV),
-    (   Hand == left -> Side0 is BV - 0.22 ; Side0 is BV + 0.22 ),
+    (   findall(Off-(H-S0),
+                ( member(H-S0, [left-(BV - 0.22), right-(BV + 0.22)]),
+                  heuristics:empty_hand(H),
+                  Off is abs(S0) ),
+                Hands),
+        keysort(Hands, [_-(Hand-Side0)|_])
+    ->  true
+    ;   heuristics:throw_failure(hand_unavailable, _{part: Drawer})
+    ),
     Edge is W/2 - 0.04,
     Side is max(-Edge, min(Edge, Side0)),
     heuristics:robot_parameter(push_reach, Reach),

@@ -9,6 +9,8 @@
             withdraw_distance/3,        % +Hand, +Out, -Distance
             raised_point/3,             % +Hand, +Rise, -Point
             two_hand_retreat/4,         % +Entity, -Left, -Right, -Grasps
+            drop_site/2,                % +Hand, -Point
+            drop_site_view/3,           % +Hand, -Point, -Back
             drop_trajectory/6,          % +Entity, +Hand, +Point, -Approach, -Put, -Grasp
             drop_reachable_from/4,      % +Object, +Hand, +Point, +Pose
             two_hand_drop/7,            % +Entity, +Point, -LeftApproach, -RightApproach, -Left, -Right, -Grasps
@@ -333,6 +335,49 @@ retract_points(Entity, Hand, Out, [CX, CY, CZ], Grasp) :-
 raised_point(Hand, Rise, [X, Y, Z]) :-
     heuristics:hand_position(Hand, [X, Y, Z0]),
     Z is Z0 + Rise.
+
+%!  drop_site(+Hand, -Point) is det.
+%
+%   Where what Hand held has fallen, to look at: the floor straight below the hand
+%   (`both`: below the middle of the two), or, where the hand is over furniture, a
+%   little below the hand, on the surface the thing fell on.
+%
+%   @throws plan_failure(hand_unavailable, Context) if the hand's position is unknown.
+
+drop_site(both, [X, Y, Z]) :- !,
+    heuristics:hand_position(left, [LX, LY, LZ]),
+    heuristics:hand_position(right, [RX, RY, RZ]),
+    X is (LX + RX)/2, Y is (LY + RY)/2, Z0 is (LZ + RZ)/2,
+    below_hand([X, Y, Z0], Z).
+drop_site(Hand, [X, Y, Z]) :-
+    heuristics:hand_position(Hand, [X, Y, Z0]),
+    below_hand([X, Y, Z0], Z).
+
+%!  drop_site_view(+Hand, -Point, -Back) is det.
+%
+%   The drop site of Hand (drop_site/2) and how far the base backs off to see it: a
+%   thing fallen right in front of the base is hidden by the base itself from the
+%   camera on its mast, which sees the floor no steeper below it than
+%   `camera_clear_view_tilt`. At most 0.6 m; 0 where the site is in view already.
+
+drop_site_view(Hand, [X, Y, Z], Back) :-
+    drop_site(Hand, [X, Y, Z]),
+    robot_base_pose([RX, RY, RYaw]),
+    heuristics:robot_parameter(camera_height, CH),
+    heuristics:robot_parameter(camera_behind_centre, CB),
+    heuristics:robot_parameter(camera_clear_view_tilt, Tilt),
+    CX is RX - CB*cos(RYaw),
+    CY is RY - CB*sin(RYaw),
+    D is sqrt((X - CX)**2 + (Y - CY)**2),
+    Needed is (CH - Z)/tan(Tilt),
+    Back0 is min(0.6, Needed - D),
+    (   Back0 > 0.02 -> Back = Back0 ; Back = 0.0 ).
+
+below_hand([X, Y, Z0], Z) :-
+    (   heuristics:furniture_at_point([X, Y], _)
+    ->  Z is max(0.0, Z0 - 0.15)
+    ;   Z = 0.0
+    ).
 
 %!  two_hand_retreat(+Entity, -Left, -Right, -Grasps) is det.
 %

@@ -58,18 +58,24 @@ openable(Place) :-
 %!  camera_angles_towards(+Point, -Pan, -Tilt) is det.
 %
 %   Pan and tilt (positive looks down) that point the camera at Point from the robot's
-%   believed base pose.
+%   believed base pose, or as near it as the camera's limits allow (the floor right in
+%   front of the base is steeper below the camera than it tilts: it looks as far down
+%   as it can, and the point is still in its field of view).
 
 camera_angles_towards([X, Y, Z], Pan, Tilt) :-
     robot_base_pose([RX, RY, RYaw]),
     heuristics:robot_parameter(camera_height, CH),
     heuristics:robot_parameter(camera_behind_centre, CB),
+    heuristics:robot_parameter(camera_pan_limit, PanLimit),
+    heuristics:robot_parameter(camera_tilt_range, [TiltLow, TiltHigh]),
     CX is RX - CB*cos(RYaw),
     CY is RY - CB*sin(RYaw),
     Bearing is atan2(Y - CY, X - CX),
-    Pan is atan2(sin(Bearing - RYaw), cos(Bearing - RYaw)),
+    Pan0 is atan2(sin(Bearing - RYaw), cos(Bearing - RYaw)),
+    Pan is max(-PanLimit, min(PanLimit, Pan0)),
     heuristics:hypot(X - CX, Y - CY, D),
-    Tilt is atan2(CH - Z, D).
+    Tilt0 is atan2(CH - Z, D),
+    Tilt is max(TiltLow, min(TiltHigh, Tilt0)).
 
 %!  view_pose(+Place, -Pose, -Tilt) is det.
 %

@@ -369,6 +369,20 @@ plans:plan(point_observed(Point),
           description: "Look at a point and wait until what the camera sees there has reached the beliefs."
         }).
 
+% A thing that slipped from a hand is looked for where it fell before anything else is
+% decided (the designator may well find another that fits elsewhere): once believed on
+% the floor it is driven around, and it is no longer clean. Fallen right in front of
+% the base, it is hidden by the base: the robot backs off to see it.
+plans:plan(drop_site_observed(Hand),
+    plan{ level: basic_manipulation,
+          inputs: [hand-Hand],
+          heuristics: [drop_site_view(Hand, Point, Back)],
+          subgoals: seq([ achieve(arms_idle),
+                          achieve(robot_backed_off(Back)),
+                          achieve(point_observed(Point)) ]),
+          description: "Look at the floor or the surface below the hand that lost what it held, backing off first where the base would hide it."
+        }).
+
 plans:plan(percepts_fresh,
     plan{ level: basic_manipulation,
           heuristics: [perception_deadline(Deadline)],

@@ -79,6 +79,7 @@ plans:plan(entity_picked_up(Entity0, Requested),
                       recovery(entity_lost, 2,
                                retry(seq([ tell(entity_released(Entity)),
                                            achieve(empty_grippers_opened),
+                                           achieve(drop_site_observed(Hand)),
                                            tell(object_moved(Entity)), achieve(arms_idle),
                                            achieve(entity_perceived(Entity)) ]))),
                       recovery(navigation_blocked, 2,
@@ -203,11 +204,14 @@ plans:plan(entity_transported(Entity, Location),
                                retry(seq([ tell(hands_checked), achieve(arms_idle),
                                            tell(object_moved(Entity)),
                                            achieve(entity_perceived(Entity)) ]))),
-                      % a hand lost it on the way: a hand that still holds it (one of
-                      % the two that carry a pot) lets go too, before the arms move
+                      % a hand lost it on the way: the robot looks where it fell, and a
+                      % hand that still holds it (one of the two that carry a pot) lets
+                      % go too, before the arms move
                       recovery(entity_lost, 2,
                                retry(seq([ tell(entity_released(Entity)),
-                                           achieve(empty_grippers_opened), achieve(arms_idle),
+                                           achieve(empty_grippers_opened),
+                                           achieve(drop_site_observed(Hand)),
+                                           achieve(arms_idle),
                                            tell(object_moved(Entity)),
                                            achieve(entity_perceived(Entity)) ]))),
                       % the spot was found taken on arrival: choose the spot again (the
