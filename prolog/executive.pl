@@ -21,7 +21,9 @@
           ]).
 :- reexport(executive/passed_through).   % what Python asks of the other modules
 :- use_module(library(error), [must_be/2, domain_error/2, existence_error/2, type_error/2]).
-:- use_module(library(apply), [maplist/3]).
+:- use_module(library(apply), [maplist/3, foldl/5]).
+:- use_module(control_structures, [control_structure/3]).
+:- use_module(plan_slots, [plan_slot_name/1]).
 :- use_module(library(lists), [member/2]).
 :- use_module(plans).
 :- use_module(recovery).
@@ -42,11 +44,11 @@ as dicts of janus-friendly values:
     ?- executive_plan("arms_idle", P).
     P = _{op:with_failure_handling, goal:"arms_idle", body:_{op:seq, ...}}.
 
-Node dicts: seq, par, pursue, try_in_order (children); with_failure_handling (body,
-goal); monitor (condition, failure, body); achieve (goal); perform (goal, params);
-perceive (designator); wait_for (condition, timeout, failure); whenever (condition,
-body); loop (body); tell (fact); and, as the whole plan of a goal whose heuristics
-found no way, fail (failure). A condition is a dict _{f: Name, args: Args}
+Node dicts: one for each control structure that the table of control_structures.pl
+says the executive runs, _{op: Name, ...} with a key for each argument by its role
+(control_structures:argument_role/2: children, body, goal, recovery, condition,
+failure, params, designator, timeout, fact); and, as the whole plan of a goal whose
+heuristics found no way, fail (failure). A condition is a dict _{f: Name, args: Args}
 or an atom, with believed/1 holding its query as text.  The plan of a goal that the
 selected transformations rewrote (transformations.pl) has a key transformations: a
 list of _{name: Name, replaced: Text, by: Text}.
@@ -453,41 +455,45 @@ executive_world(File0) :-
 plan_dict(Node, _) :-
     var(Node), !,
     domain_error(control_structure, Node).
-plan_dict(seq(L), _{op: seq, children: Ds}) :- !, children(L, Ds).
-plan_dict(par(L), _{op: par, children: Ds}) :- !, children(L, Ds).
-plan_dict(pursue(L), _{op: pursue, children: Ds}) :- !, children(L, Ds).
-plan_dict(try_in_order(L), _{op: try_in_order, children: Ds}) :- !, children(L, Ds).
-plan_dict(with_failure_handling(B, recovering(G, R)),
-          _{op: with_failure_handling, body: D, goal: T, recovery: RT}) :- !,
-    plan_dict(B, D), goal_text(G, T),
-    format(string(RT), "~k", [R]).
-plan_dict(with_failure_handling(B, G), _{op: with_failure_handling, body: D, goal: T}) :- !,
-    plan_dict(B, D), goal_text(G, T).
-plan_dict(monitor(C, K, B), _{op: monitor, condition: CD, failure: K, body: D}) :- !,
-    condition_dict(C, CD), plan_dict(B, D).
-plan_dict(achieve(G), _{op: achieve, goal: T}) :- !,
-    goal_text(G, T).
-plan_dict(perform(Name, Params), _{op: perform, goal: Name, params: Params}) :- !,
-    must_be(atom, Name),
-    (   is_dict(Params) -> true ; type_error(dict, Params) ).
-plan_dict(perceive(D), _{op: perceive, designator: T}) :- !,
-    goal_text(D, T).
-plan_dict(wait_for(C), _{op: wait_for, condition: CD, timeout: null, failure: null}) :- !,
-    condition_dict(C, CD).
-plan_dict(wait_for(C, Timeout, K), _{op: wait_for, condition: CD, timeout: Timeout, failure: K}) :- !,
-    condition_dict(C, CD).
-plan_dict(whenever(C, B), _{op: whenever, condition: CD, body: D}) :- !,
-    condition_dict(C, CD), plan_dict(B, D).
-plan_dict(loop(B), _{op: loop, body: D}) :- !,
-    plan_dict(B, D).
-plan_dict(tell(F), _{op: tell, fact: T}) :- !,
-    goal_text(F, T).
+plan_dict(Node, Dict) :-
+    compound(Node),
+    functor(Node, Op, Arity),
+    functor(Template, Op, Arity),
+    control_structure(Template, executive, _),
+    !,
+    Node =.. [Op|Args],
+    Template =.. [Op|Roles],
+    foldl(argument_pairs, Roles, Args, Pairs, []),
+    dict_pairs(Dict, _, [op-Op|Pairs]).
 plan_dict(Node, _) :-
     domain_error(control_structure, Node).
 
-children(L, Ds) :-
+%   argument_pairs(+Role, +Argument, -Pairs0, +Pairs): the keys and values of the node
+%   dict that stand for an argument of the role (control_structures:argument_role/2).
+argument_pairs(plans, L, [children-Ds|Ps], Ps) :-
     must_be(list, L),
     maplist(plan_dict, L, Ds).
+argument_pairs(plan, B, [body-D|Ps], Ps) :-
+    plan_dict(B, D).
+argument_pairs(handling, recovering(G, R), [goal-T, recovery-RT|Ps], Ps) :- !,
+    goal_text(G, T),
+    format(string(RT), "~k", [R]).
+argument_pairs(handling, G, [goal-T|Ps], Ps) :-
+    goal_text(G, T).
+argument_pairs(condition, C, [condition-CD|Ps], Ps) :-
+    condition_dict(C, CD).
+argument_pairs(failure, K, [failure-K|Ps], Ps).
+argument_pairs(goal, G, [goal-T|Ps], Ps) :-
+    goal_text(G, T).
+argument_pairs(basic_goal, Name, [goal-Name|Ps], Ps) :-
+    must_be(atom, Name).
+argument_pairs(params, Params, [params-Params|Ps], Ps) :-
+    (   is_dict(Params) -> true ; type_error(dict, Params) ).
+argument_pairs(designator, D, [designator-T|Ps], Ps) :-
+    goal_text(D, T).
+argument_pairs(timeout, Seconds, [timeout-Seconds|Ps], Ps).
+argument_pairs(fact, F, [fact-T|Ps], Ps) :-
+    goal_text(F, T).
 
 condition_dict(believed(Q), _{f: believed, args: [T]}) :- !,
     goal_text(Q, T).
@@ -586,8 +592,9 @@ nth_plan_clause(Name, Index, Goal, Slots) :-
     nth1(Index, Clauses, Goal-Slots).
 
 plan_slot_texts(Name, Index-(Goal-Slots), Dict) :-
-    Keys = [level, description, inputs, heuristics, prepare, subgoals, cleanup, monitor,
-            recover],
+    % every slot but recovery, whose actions, written in the plan's variables, are not
+    % shown (the variables of the others read the same as in the clause)
+    findall(Key, ( plan_slot_name(Key), Key \== recovery ), Keys),
     maplist(plan_slot_value(Name, Index, Slots), Keys, Values),
     pairs_keys_values(Pairs0, Keys, Values),
     name_inputs(Pairs0),

@@ -5,40 +5,26 @@
             subgoal_of/2,             % ?GoalName, ?SubgoalName
             goal_holds/1,             % +Goal
             goal_level/2,             % ?GoalName, ?Level
-            plan_check/0,             % all plan clauses are well formed
-            basic_goal/2              % ?Name, ?Params
+            plan_check/0              % all plan clauses are well formed
           ]).
+:- reexport(robot_interface, [basic_goal/2]).
 :- use_module(library(error), [must_be/2, existence_error/2, domain_error/2, type_error/2]).
 :- use_module(library(lists), [append/2, append/3, member/2]).
-:- use_module(library(apply), [maplist/2, maplist/3]).
+:- use_module(library(apply), [maplist/2, maplist/3, foldl/5, foldl/6]).
 :- use_module(failure_kinds, [failure_kind/1]).
+:- use_module(control_structures, [control_structure/1]).
+:- use_module(plan_slots, [plan_slot_name/1, plan_slot_name/3, plan_slot_default/2]).
 
 /** <module> The plan library: plans in the structure of the paper's Figure 3
 
 A plan is a clause of plan/2: the goal it achieves and its slots
 
-    plan(Goal, plan{ level: Level,             % basic_goal, basic_manipulation,
-                                               % higher_level or activity
-                     inputs: Inputs,           % the goal's arguments, named
-                     heuristics: Heuristics,   % goals that bind the parameters
-                     prepare: Prepare,         % auxiliary goals achieved first
-                     subgoals: Body,           % a control structure
-                     cleanup: Cleanup,         % auxiliary goals achieved last
-                     recover: Kinds,           % failure kinds it expects
-                     recovery: Recoveries,     % what it does with each: a list of
-                                               % recovery(Kind, Budget, Action), Action
-                                               % retry(Plan), propagate(Plan) or return
-                                               % (recovery.pl), in the plan's variables
-                     description: Text }).
+    plan(Goal, plan{ level: Level, subgoals: Body, ... }).
 
-Control structures in Body: seq/1, par/1, pursue/1, try_in_order/1,
-with_failure_handling/2, monitor/3 (Condition, FailureKind, Body), achieve/1,
-perform/2 (a basic goal of the robot interface and its parameter dict), perceive/1,
-wait_for/1, wait_for/3 (Condition, Timeout, FailureKind), whenever/2, loop/1 (the body
-again and again, inside a pursue/1), tell/1 (a belief update), and for_each(Generator,
-Step) and try_each(Generator, Step), a seq/1 or a try_in_order/1 of Step for each
-solution of the heuristic Generator. A new plan is a new clause of plan/2: the
-executive interprets it as data.
+The slots, what each holds and its default, are the table of plan_slots.pl; the control
+structures Body is built of, the table of control_structures.pl; the basic goals that
+perform/2 names, the table of robot_interface.pl.  A new plan is a new clause of
+plan/2: the executive interprets it as data.
 
     ?- subgoal_of(entity_picked_up, S).
     S = enclosing_entity_opened ;
@@ -69,20 +55,6 @@ executive interprets it as data.
 :- use_module(plans/higher_level).
 :- use_module(plans/cooking).
 :- use_module(plans/activities).
-
-%!  basic_goal(?Name, ?Params) is nondet.
-%
-%   The basic goals of the robot interface (python/sim) and the parameters they take.
-
-basic_goal(base_turn,     [angle, max_vel]).
-basic_goal(base_navigate, [x, y, yaw, waypoints, max_vel, end_vel, avoid]).
-basic_goal(arm_joints,    [arm, angles, max_vel]).
-basic_goal(arm_pose,      [arm, position, grasp, yaw, via, planned]).
-basic_goal(arms_pose,     [left, right]).
-basic_goal(gripper,       [hand, position, velocity, end_velocity]).
-basic_goal(gripper_dry,   [hand]).
-basic_goal(wrist_turn,    [arm, angle]).
-basic_goal(camera,        [pan, tilt, zoom]).
 
 %!  goal_plan(+Goal, -Plan) is nondet.
 %
@@ -140,14 +112,21 @@ expand_generators(Body0, Body) :-
     control_rebuild(Body0, Children, Body).
 expand_generators(Body, Body).
 
-control_rebuild(seq(_), L, seq(L)).
-control_rebuild(par(_), L, par(L)).
-control_rebuild(pursue(_), L, pursue(L)).
-control_rebuild(try_in_order(_), L, try_in_order(L)).
-control_rebuild(with_failure_handling(_, G), [B], with_failure_handling(B, G)).
-control_rebuild(monitor(C, K, _), [B], monitor(C, K, B)).
-control_rebuild(whenever(C, _), [B], whenever(C, B)).
-control_rebuild(loop(_), [B], loop(B)).
+%   control_rebuild(+Node0, +Children, -Node): Node0 with its children (control_children/2)
+%   replaced by Children.
+control_rebuild(Node0, Children, Node) :-
+    control_template(Node0, Template),
+    Node0 =.. [Name|Args0],
+    Template =.. [Name|Roles],
+    foldl(rebuild_argument, Roles, Args0, Args, Children, []),
+    Node =.. [Name|Args].
+
+rebuild_argument(plans, Plans0, Plans, Children0, Children) :- !,
+    length(Plans0, N),
+    length(Plans, N),
+    append(Plans, Children, Children0).
+rebuild_argument(plan, _, Plan, [Plan|Children], Children) :- !.
+rebuild_argument(_, Arg, Arg, Children, Children).
 
 call_heuristic(Heuristic) :-
     call(heuristics:Heuristic).
@@ -157,17 +136,8 @@ wrap_achieve(Goal, achieve(Goal)).
 slot(Slots, Key, Value) :-
     (   get_dict(Key, Slots, Value0)
     ->  Value = Value0
-    ;   default_slot(Key, Value)
+    ;   plan_slot_default(Key, Value)
     ).
-
-default_slot(heuristics, []).
-default_slot(prepare, []).
-default_slot(cleanup, []).
-default_slot(recover, []).
-default_slot(recovery, []).
-default_slot(inputs, []).
-default_slot(description, "").
-default_slot(subgoals, seq([])).
 
 %!  goal_holds(+Goal) is semidet.
 %
@@ -187,41 +157,30 @@ not_holding(Error) :-
 
 %!  plan_slot(?GoalName, ?Slot, ?Value) is nondet.
 %
-%   Value is the Slot of a plan for goals named GoalName. Slots are those of Figure 3
-%   plus level; `monitor` is derived from the monitor/3 structures in the subgoals,
-%   as a list of FailureKind-Condition pairs.
+%   Value is the Slot of a plan for goals named GoalName. The slots are those of the
+%   table of plan_slots.pl; the derived one, `monitor`, is computed from the monitor/3
+%   structures in the subgoals, as a list of FailureKind-Condition pairs.
+%
+%   @error domain_error(plan_slot, Slot) for a slot not in the table.
 
 plan_slot(Name, Slot, Value) :-
     clause(plan(Goal, Slots), true),
     functor(Goal, Name, _),
-    (   Slot == monitor
-    ->  plan_monitors(Slots, Value)
-    ;   var(Slot)
-    ->  (   plan_slot_name(Slot),
-            Slot \== monitor,
-            slot(Slots, Slot, Value)
-        ;   Slot = monitor,
-            plan_monitors(Slots, Value)
-        )
+    (   var(Slot)
+    ->  (   plan_slot_name(Slot, Kind, _),
+            Kind \== derived
+        ;   plan_slot_name(Slot, derived, _)
+        ),
+        slot_value(Slots, Slot, Value)
     ;   plan_slot_name(Slot)
-    ->  slot(Slots, Slot, Value)
+    ->  slot_value(Slots, Slot, Value)
     ;   domain_error(plan_slot, Slot)
     ).
 
-%!  plan_slot_name(?Slot) is nondet.
-%
-%   The slots of a plan (the paper's Figure 3, and level); monitor is derived.
-
-plan_slot_name(level).
-plan_slot_name(inputs).
-plan_slot_name(heuristics).
-plan_slot_name(prepare).
-plan_slot_name(subgoals).
-plan_slot_name(cleanup).
-plan_slot_name(monitor).
-plan_slot_name(recover).
-plan_slot_name(recovery).
-plan_slot_name(description).
+slot_value(Slots, monitor, Value) :- !,
+    plan_monitors(Slots, Value).
+slot_value(Slots, Slot, Value) :-
+    slot(Slots, Slot, Value).
 
 plan_monitors(Slots, Monitors) :-
     slot(Slots, subgoals, Body),
@@ -272,16 +231,29 @@ sub_structure(Pattern, Body) :-
     member(Child, Children),
     sub_structure(Pattern, Child).
 
-control_children(seq(L), L) :- is_list(L).
-control_children(par(L), L) :- is_list(L).
-control_children(pursue(L), L) :- is_list(L).
-control_children(try_in_order(L), L) :- is_list(L).
-control_children(with_failure_handling(B, _), [B]).
-control_children(monitor(_, _, B), [B]).
-control_children(whenever(_, B), [B]).
-control_children(loop(B), [B]).
-control_children(for_each(_, B), [B]).
-control_children(try_each(_, B), [B]).
+%   control_children(+Node, -Children): the plans a control structure holds, its `plans`
+%   and `plan` arguments (control_structures.pl), in order; fails for a leaf, or for a
+%   list of children not yet filled in.
+control_children(Node, Children) :-
+    control_template(Node, Template),
+    Template =.. [_|Roles],
+    (   memberchk(plans, Roles) -> true ; memberchk(plan, Roles) ),
+    Node =.. [_|Args],
+    foldl(child_arguments, Roles, Args, Children, []).
+
+child_arguments(plans, Plans, Children0, Children) :- !,
+    is_list(Plans),
+    append(Plans, Children, Children0).
+child_arguments(plan, Plan, [Plan|Children], Children) :- !.
+child_arguments(_, _, Children, Children).
+
+%   control_template(+Node, -Template): the table's template of the control structure Node.
+control_template(Node, Template) :-
+    compound(Node),
+    functor(Node, Name, Arity),
+    functor(Template, Name, Arity),
+    control_structure(Template),
+    !.
 
 %!  plan_check is det.
 %
@@ -309,14 +281,17 @@ check_plan_clause(Goal, Slots, Ref) :-
 check_slots(Slots) :-
     (   is_dict(Slots, plan) -> true ; type_error(plan_dict, Slots) ),
     forall(get_dict(Key, Slots, _),
-           (   plan_slot_name(Key), Key \== monitor
+           (   plan_slot_name(Key, Kind, _), Kind \== derived
            ->  true
            ;   domain_error(plan_slot, Key)
            )),
-    (   get_dict(level, Slots, Level)
-    ->  must_be(oneof([basic_goal, basic_manipulation, higher_level, activity]), Level)
-    ;   existence_error(plan_slot, level)
-    ),
+    forall(plan_slot_name(Key, required, _),
+           (   get_dict(Key, Slots, _)
+           ->  true
+           ;   existence_error(plan_slot, Key)
+           )),
+    get_dict(level, Slots, Level),
+    must_be(oneof([basic_goal, basic_manipulation, higher_level, activity]), Level),
     slot(Slots, prepare, Prepare),
     slot(Slots, cleanup, Cleanup),
     must_be(list, Prepare),
@@ -370,33 +345,31 @@ check_failure_kind(Kind) :-
 check_node(Node) :-
     var(Node), !.
 check_node(Node) :-
-    node_shape(Node, Children),
+    control_template(Node, Template),
     !,
-    maplist(check_node, Children).
+    Node =.. [_|Args],
+    Template =.. [_|Roles],
+    foldl(checked_argument, Roles, Args, Children0, []),
+    maplist(check_node, Children0).
 check_node(Node) :-
     domain_error(control_structure, Node).
 
-node_shape(seq(L), C) :- node_list(L, C).
-node_shape(par(L), C) :- node_list(L, C).
-node_shape(pursue(L), C) :- node_list(L, C).
-node_shape(try_in_order(L), C) :- node_list(L, C).
-node_shape(with_failure_handling(B, _), [B]).
-
-node_shape(monitor(_, Kind, B), [B]) :- check_failure_kind(Kind).
-node_shape(whenever(_, B), [B]).
-node_shape(loop(B), [B]).
-node_shape(for_each(_, B), [B]).
-node_shape(try_each(_, B), [B]).
-node_shape(achieve(G), []) :- check_goal(G).
-node_shape(perform(Name, _), []) :-
+%   checked_argument(+Role, +Argument, -Children0, +Children): Argument checked for its
+%   role; the plans it holds, to be checked in turn.
+checked_argument(plans, L, Children0, Children) :- !,
+    node_list(L, Plans),
+    append(Plans, Children, Children0).
+checked_argument(plan, B, [B|Children], Children) :- !.
+checked_argument(failure, Kind, Children, Children) :- !,
+    check_failure_kind(Kind).
+checked_argument(goal, G, Children, Children) :- !,
+    check_goal(G).
+checked_argument(basic_goal, Name, Children, Children) :- !,
     (   var(Name) -> true
     ;   basic_goal(Name, _) -> true
     ;   existence_error(basic_goal, Name)
     ).
-node_shape(perceive(_), []).
-node_shape(wait_for(_), []).
-node_shape(wait_for(_, _, Kind), []) :- check_failure_kind(Kind).
-node_shape(tell(_), []).
+checked_argument(_, _, Children, Children).
 
 %   A list of children that a heuristic fills in at expansion is checked then.
 node_list(L, []) :- var(L), !.
