@@ -11,6 +11,7 @@ from typing import Any, Callable, Iterator
 from . import queries
 from .failures import declare_failure_kinds
 from .swipl_home import PROJECT_ROOT, ensure_swi_home
+from .vocabulary import basic_goals_from, control_structures_from
 
 ensure_swi_home()
 import janus_swi as janus  # noqa: E402  (must follow ensure_swi_home)
@@ -35,7 +36,9 @@ def _kb_error(error: Exception) -> KBError:
 
 
 class KnowledgeBase:
-    """The Prolog knowledge base, loaded once per process (Prolog is one per process)."""
+    """The Prolog knowledge base, loaded once per process (Prolog is one per process),
+    and the tables of its vocabularies: the failure kinds (``failures.failure_kinds``),
+    the basic goals and the control structures."""
 
     _loaded: set[Path] = set()
 
@@ -63,6 +66,9 @@ class KnowledgeBase:
         if answer is None:
             raise KBError("the knowledge base declares no failure kinds")
         declare_failure_kinds([str(kind) for kind in answer["K"]])
+        # The vocabularies of the plans, declared once in Prolog (vocabulary.py).
+        self.basic_goals = basic_goals_from(self.once(queries.BASIC_GOALS)["B"])
+        self.control_structures = control_structures_from(self.once(queries.CONTROL_STRUCTURES)["C"])
 
     def once(self, query: str, inputs: dict[str, Any] | None = None) -> dict[str, Any] | None:
         """First solution of ``query`` as a dict of its variables, or None if it fails."""

@@ -124,7 +124,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         parser.error(f"unrecognized arguments: {' '.join(extra)}")
     from . import commands
     errors: tuple[type[Exception], ...] = (UsageError, PlanError, ValueError, OSError)
-    if args.command != "report":   # a report reads files only: no Prolog in it
+    if args.command != "report":   # a report reads files, and at most the project's own tables
         from .bridge import KBError
         errors += (KBError,)
     try:

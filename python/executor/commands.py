@@ -145,9 +145,11 @@ def report_command(args: argparse.Namespace) -> int:
 
 
 def _report_trace(args: argparse.Namespace, events: list[Any]) -> int:
+    from .bridge import KnowledgeBase
     from .report import format_statistics
     from .statistics import execution_statistics
-    stats = {name: s.as_dict() for name, s in execution_statistics(events).items()}
+    basic_goals = KnowledgeBase().basic_goals    # the rows of Figure 8 are the table's
+    stats = {name: s.as_dict() for name, s in execution_statistics(events, basic_goals).items()}
     if args.json:
         print(json.dumps(stats, sort_keys=True))
     else:
@@ -156,7 +158,7 @@ def _report_trace(args: argparse.Namespace, events: list[Any]) -> int:
     if args.plot is not None:
         from .plots import plot_timeline
         from .timeline import build_timeline
-        plot_timeline(build_timeline(events), args.plot)
+        plot_timeline(build_timeline(events, basic_goals), args.plot)
     return 0
 
 

@@ -23,6 +23,7 @@ from .interpreter import Interpreter
 from .statistics import execution_statistics
 from .tasks import Context, Task, TaskStatus
 from .trace import Trace
+from .vocabulary import check_robot_goals
 
 
 # The base turns on the spot while it rotates and translates slower than 5 mm/s: the
@@ -72,6 +73,7 @@ class Executive:
 
     def __init__(self, sim: Any, kb: KnowledgeBase, trace: Trace | None = None,
                  steps_per_tick: int = 8, percept_period: float | None = None) -> None:
+        check_robot_goals(kb.basic_goals, sim.robot.GOALS)
         self.sim = sim
         self.kb = kb
         self.trace = trace if trace is not None else Trace()
@@ -228,7 +230,8 @@ class Executive:
                          failures=failure_summary(events),
                          injected_faults=[{"kind": f.kind, "time": round(f.time, 3), "detail": f.detail}
                                           for f in self.sim.injected_faults() if f.time >= started],
-                         statistics={name: s.as_dict() for name, s in execution_statistics(events).items()},
+                         statistics={name: s.as_dict() for name, s in
+                                     execution_statistics(events, self.kb.basic_goals).items()},
                          odometry={"base_m": round(self.odometer["base"], 3),
                                    "turn_deg": round(math.degrees(self.odometer["turn"]), 3),
                                    "rotation_deg": round(math.degrees(self.odometer["rotation"]), 3),

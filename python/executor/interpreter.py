@@ -1,8 +1,10 @@
 """The plan interpreter: turns the plan dicts of the knowledge base into tasks.
 
-Control structures come from ``tasks``; the leaves are here: ``achieve`` (expanded
-through the knowledge base when it starts, skipped when the goal holds, checked again
-after), ``perform`` (a basic goal of the robot interface), ``perceive`` (bind a
+Each control structure that the knowledge base's table (``prolog/control_structures.pl``)
+says the executive runs has its class in ``BUILDERS``; one the table names with no class
+here is an error when the interpreter is made. The compound ones come from ``tasks``; the
+leaves are here: ``achieve`` (expanded through the knowledge base when it starts, skipped
+when the goal holds, checked again after), ``perform`` (a basic goal of the robot interface), ``perceive`` (bind a
 designator to what the camera sees now) and ``tell`` (a belief update). A plan that
 transformation rules rewrote is traced with one ``transform`` event per rewrite.
 """
@@ -17,6 +19,7 @@ from .conditions import FluentRegistry, compile_condition
 from .failures import Failure, PlanError, PlanFailure
 from .tasks import (Context, Decision, Loop, Monitor, Par, Pursue, Seq, Task, TaskStatus,
                     TryInOrder, WaitFor, Whenever, WithFailureHandling)
+from .vocabulary import ControlStructure
 
 
 
@@ -41,40 +44,15 @@ class Interpreter:
         self.odometer = odometer
         self.robot_start_seconds = 0.0   # wall time the robot interface spends starting goals
         self.failures_reported = 0
+        self.dispatch = dispatch(kb.control_structures)
 
     def __call__(self, spec: Any, parent: Task | None) -> Task:
         if not isinstance(spec, dict) or "op" not in spec:
             raise PlanError(f"malformed plan node {spec!r}")
-        op = spec["op"]
-        if op in ("seq", "par", "pursue", "try_in_order"):
-            cls = {"seq": Seq, "par": Par, "pursue": Pursue, "try_in_order": TryInOrder}[op]
-            return cls(list(spec["children"]), parent)
-        if op == "with_failure_handling":
-            goal = spec["goal"]
-            return WithFailureHandling(spec["body"], self._handler(goal, str(spec.get("recovery", "none"))),
-                                       parent, label=goal)
-        if op == "monitor":
-            return Monitor(compile_condition(spec["condition"], self.fluents), str(spec["failure"]),
-                           spec["body"], parent, label=_label(parent))
-        if op == "wait_for":
-            timeout = spec.get("timeout")
-            return WaitFor(compile_condition(spec["condition"], self.fluents),
-                           None if timeout in (None, "null") else float(timeout),
-                           None if spec.get("failure") in (None, "null") else str(spec["failure"]),
-                           parent, label=_label(parent))
-        if op == "whenever":
-            return Whenever(compile_condition(spec["condition"], self.fluents), spec["body"], parent)
-        if op == "loop":
-            return Loop(spec["body"], parent)
-        if op == "achieve":
-            return Achieve(spec["goal"], self, parent)
-        if op == "perform":
-            return Perform(str(spec["goal"]), dict(spec.get("params") or {}), self, parent)
-        if op == "perceive":
-            return Perceive(spec["designator"], self, parent)
-        if op == "tell":
-            return Tell(spec["fact"], self, parent)
-        raise PlanError(f"unknown control structure {op!r} in plan node {spec!r}")
+        build = self.dispatch.get(spec["op"])
+        if build is None:
+            raise PlanError(f"unknown control structure {spec['op']!r} in plan node {spec!r}")
+        return build(self, spec, parent)
 
     def _handler(self, goal: str, recoveries: str) -> Callable[[Failure, int, Context], Decision]:
         """Asks the knowledge base what the plan's recovery slot does with a failure."""
@@ -89,6 +67,51 @@ class Interpreter:
             return Decision(str(decision["action"]), None if recovery in (None, "null") else recovery,
                             reason=f"recover slot of {goal}")
         return handle
+
+
+Build = Callable[["Interpreter", dict[str, Any], "Task | None"], Task]
+
+
+def _wait_for(interpreter: Interpreter, spec: dict[str, Any], parent: Task | None) -> Task:
+    timeout = spec.get("timeout")
+    return WaitFor(compile_condition(spec["condition"], interpreter.fluents),
+                   None if timeout in (None, "null") else float(timeout),
+                   None if spec.get("failure") in (None, "null") else str(spec["failure"]),
+                   parent, label=_label(parent))
+
+
+# The class of each control structure the executive runs, by the name the knowledge
+# base's table gives it (prolog/control_structures.pl).
+BUILDERS: dict[str, Build] = {
+    "seq": lambda i, spec, parent: Seq(list(spec["children"]), parent),
+    "par": lambda i, spec, parent: Par(list(spec["children"]), parent),
+    "pursue": lambda i, spec, parent: Pursue(list(spec["children"]), parent),
+    "try_in_order": lambda i, spec, parent: TryInOrder(list(spec["children"]), parent),
+    "with_failure_handling": lambda i, spec, parent: WithFailureHandling(
+        spec["body"], i._handler(spec["goal"], str(spec.get("recovery", "none"))), parent, label=spec["goal"]),
+    "monitor": lambda i, spec, parent: Monitor(compile_condition(spec["condition"], i.fluents),
+                                               str(spec["failure"]), spec["body"], parent, label=_label(parent)),
+    "wait_for": _wait_for,
+    "whenever": lambda i, spec, parent: Whenever(compile_condition(spec["condition"], i.fluents),
+                                                 spec["body"], parent),
+    "loop": lambda i, spec, parent: Loop(spec["body"], parent),
+    "achieve": lambda i, spec, parent: Achieve(spec["goal"], i, parent),
+    "perform": lambda i, spec, parent: Perform(str(spec["goal"]), dict(spec.get("params") or {}), i, parent),
+    "perceive": lambda i, spec, parent: Perceive(spec["designator"], i, parent),
+    "tell": lambda i, spec, parent: Tell(spec["fact"], i, parent),
+}
+
+
+def dispatch(table: tuple[ControlStructure, ...]) -> dict[str, Build]:
+    """The builders of the control structures the table says the executive runs.
+
+    Raises PlanError naming each structure of the table that has no class here."""
+    names = [cs.name for cs in table if cs.run_by == "executive"]
+    missing = sorted({name for name in names if name not in BUILDERS})
+    if missing:
+        raise PlanError("the knowledge base's control structures " + ", ".join(missing)
+                        + " (prolog/control_structures.pl) have no class in the interpreter")
+    return {name: BUILDERS[name] for name in names}
 
 
 def _label(parent: Task | None) -> str:
@@ -160,6 +183,8 @@ class Perform(Task):
         self.interpreter = interpreter
         self.handle: Any = None
         self.odometer_at_start: dict[str, float] = {}
+        basic = interpreter.kb.basic_goals.get(goal)
+        self.moves_camera = basic is not None and basic.channel == "camera"
 
     def trace_data(self) -> dict[str, Any]:
         return {"params": self.params}
@@ -184,7 +209,7 @@ class Perform(Task):
     def on_tick(self, ctx: Context) -> None:
         status = self.handle.status.name
         if status == "SUCCEEDED":
-            if self.goal == "camera":
+            if self.moves_camera:
                 # The camera has come to rest at a new direction: what it sees there
                 # reaches the beliefs now, not at the next periodic frame.
                 self.interpreter.perceive_now()

@@ -15,6 +15,8 @@ CONNECT = "executive:executive_connect(O)"
 DISCONNECT = "executive:executive_disconnect"
 PERCEPT_PERIOD = "executive:executive_percept_period(P)"
 FAILURE_KINDS = "executive:executive_failure_kinds(K)"
+BASIC_GOALS = "executive:executive_basic_goals(B)"
+CONTROL_STRUCTURES = "executive:executive_control_structures(C)"
 
 # goals and plans
 GOAL = "executive:executive_goal(N, I, G)"

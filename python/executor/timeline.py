@@ -8,10 +8,12 @@ row with several bars); the plan classes are those of the execution statistics
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Mapping
 
 from .accounting import failure_summary
-from .statistics import CLASSES, plan_classes
+from .statistics import goal_classes, plan_classes
 from .trace import TraceEvent
+from .vocabulary import BasicGoal
 
 RECOVERING = ("retry", "return", "next")   # decisions that try to go on after a failure
 
@@ -47,8 +49,10 @@ class Timeline:
     recoveries: tuple[float, ...]  # when a plan decided to go on after a failure
 
 
-def build_timeline(events: list[TraceEvent]) -> Timeline:
-    """The timeline of one run's trace events."""
+def build_timeline(events: list[TraceEvent], basic_goals: Mapping[str, BasicGoal]) -> Timeline:
+    """The timeline of one run's trace events; the rows of its classes those of the basic
+    goals' table (``KnowledgeBase.basic_goals``)."""
+    rows = plan_classes(basic_goals)
     starts = {e.task: e for e in events if e.event == "start"}
     ends = {e.task: e for e in events if e.event == "end"}
     end_time = max((e.time for e in events), default=0.0)
@@ -75,10 +79,10 @@ def build_timeline(events: list[TraceEvent]) -> Timeline:
             if task != root and step_of(task):
                 steps.setdefault(str(starts[task].data["label"]), []).append(bar(task))
 
-    classes: dict[str, list[Bar]] = {name: [] for name in CLASSES}
+    classes: dict[str, list[Bar]] = {name: [] for name in rows}
     for task, start in starts.items():
         if start.data.get("kind") == "perform":
-            for name in plan_classes(str(start.data["label"]), start.data.get("params", {})):
+            for name in goal_classes(basic_goals, str(start.data["label"]), start.data.get("params", {})):
                 classes[name].append(bar(task))
     for turn in (e for e in events if e.event == "turn"):
         classes["turning"].append(Bar(float(turn.data["since"]), turn.time, "succeeded"))
@@ -87,7 +91,7 @@ def build_timeline(events: list[TraceEvent]) -> Timeline:
         goal=str(starts[root].data["label"]) if root is not None else "",
         start=start_time, end=end_time,
         steps=tuple(Row(name, tuple(bars)) for name, bars in steps.items()),
-        classes=tuple(Row(name, tuple(classes[name])) for name in CLASSES),
+        classes=tuple(Row(name, tuple(classes[name])) for name in rows),
         failures=tuple(Mark(float(f["time"]), str(f["kind"]), bool(f["recovered"]))
                        for f in failure_summary(events)),
         recoveries=tuple(e.time for e in events

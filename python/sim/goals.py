@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import enum
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, Callable
 
 
 class GoalStatus(enum.Enum):
@@ -26,6 +26,27 @@ class Failure:
 
     kind: str
     detail: dict[str, Any] = field(default_factory=dict)
+
+
+@dataclass(frozen=True)
+class GoalKind:
+    """A basic goal the robot runs: the controller that does it (called with the robot
+    and the parameter dict), the parameters it reads, and the channel it occupies:
+    ``base``, ``camera``, ``arm`` (the arm its ``arm`` parameter names, both arms for
+    ``both``), ``both_arms`` or ``hand`` (the hand its ``hand`` parameter names). The
+    executive holds these to the knowledge base's table (prolog/robot_interface.pl)."""
+
+    controller: Callable[..., Any]
+    params: tuple[str, ...]
+    channel: str
+
+    def channels(self, params: dict[str, Any]) -> list[str]:
+        """The channels a call with ``params`` occupies."""
+        if self.channel == "both_arms" or (self.channel == "arm" and params.get("arm") == "both"):
+            return ["arm:left", "arm:right"]
+        if self.channel in ("arm", "hand"):
+            return [f"{self.channel}:{params.get(self.channel)}"]
+        return [self.channel]
 
 
 class GoalError(Exception):

@@ -1,6 +1,8 @@
 """The robot interface: basic goals by name, their controllers, and the robot's state.
 
-Goals run on channels (base, each arm, each hand, camera). A new base or camera goal
+Goals run on channels (base, each arm, each hand, camera); `Robot.GOALS` names each
+goal's controller, the parameters it reads and its channel, the one place the simulator
+says so (the executive checks it against the knowledge base's table of basic goals). A new base or camera goal
 preempts the running one; an arm or hand that is busy refuses a new goal with
 hand_unavailable. A hand that loses what it held (a slip) fails the goals that were moving
 it with entity_lost.
@@ -14,7 +16,7 @@ interfaces they declare (`base.Chassis`, `controllers.Manipulator`); the camera
 from __future__ import annotations
 
 import math
-from typing import Any, Callable
+from typing import Any
 
 import numpy as np
 import pybullet as p
@@ -23,7 +25,7 @@ from . import b21_model as model
 from .arm import ArmKinematics, drive_arm
 from .base import BaseNavigate, BaseTurn
 from .controllers import ArmGoal, ArmsGoal, CameraGoal, DryGoal, GripperGoal
-from .goals import Failure, GoalError, GoalHandle
+from .goals import Failure, GoalError, GoalHandle, GoalKind
 from .gripper import Hands
 from .navigation import FloorGrid, box_rectangles
 from .robot_model import ARMS, RobotModel
@@ -35,25 +37,20 @@ ZOOM_LIMITS = (1.0, 4.0)
 HANDLE_REACH = 0.1     # m from the middle of a handle bar within which a grip holds it
 
 
-def _channels(name: str, params: dict[str, Any]) -> list[str]:
-    if name in ("base_turn", "base_navigate"):
-        return ["base"]
-    if name == "camera":
-        return ["camera"]
-    if name == "arms_pose" or (name == "wrist_turn" and params.get("arm") == "both"):
-        return ["arm:left", "arm:right"]
-    if name in ("gripper", "gripper_dry"):
-        return [f"hand:{params.get('hand')}"]
-    return [f"arm:{params.get('arm')}"]
-
-
 class Robot:
     """The B21 in the simulator: start goals, read state."""
 
-    GOALS: dict[str, Callable[..., Any]] = {
-        "base_turn": BaseTurn, "base_navigate": BaseNavigate, "arm_joints": ArmGoal.joints,
-        "arm_pose": ArmGoal.pose, "arms_pose": ArmsGoal, "wrist_turn": ArmGoal.wrists, "gripper": GripperGoal,
-        "camera": CameraGoal, "gripper_dry": DryGoal}
+    GOALS: dict[str, GoalKind] = {
+        "base_turn": GoalKind(BaseTurn, ("angle", "max_vel"), "base"),
+        "base_navigate": GoalKind(BaseNavigate, ("x", "y", "yaw", "waypoints", "max_vel", "end_vel", "avoid"),
+                                  "base"),
+        "arm_joints": GoalKind(ArmGoal.joints, ("arm", "angles", "max_vel", "planned"), "arm"),
+        "arm_pose": GoalKind(ArmGoal.pose, ("arm", "position", "grasp", "yaw", "via", "planned", "max_vel"), "arm"),
+        "arms_pose": GoalKind(ArmsGoal, ("left", "right"), "both_arms"),
+        "wrist_turn": GoalKind(ArmGoal.wrists, ("arm", "angle", "by", "joint", "max_vel"), "arm"),
+        "gripper": GoalKind(GripperGoal, ("hand", "position", "velocity", "end_velocity"), "hand"),
+        "camera": GoalKind(CameraGoal, ("pan", "tilt", "zoom"), "camera"),
+        "gripper_dry": GoalKind(DryGoal, ("hand",), "hand")}
 
     def __init__(self, scene: Scene, start: tuple[float, float, float]) -> None:
         self.scene = scene
@@ -87,7 +84,7 @@ class Robot:
         if goal not in self.GOALS:
             raise ValueError(f"unknown basic goal {goal!r} (one of {', '.join(self.GOALS)})")
         handle = GoalHandle(goal, params, self.scene.time)
-        channels = _channels(goal, params)
+        channels = self.GOALS[goal].channels(params)
         for channel in channels:
             # A goal cancelled earlier in this control tick ends now, not at the next step:
             # its channel is free for the goal that follows it.
@@ -100,7 +97,7 @@ class Robot:
             handle.fail(self.scene.time, Failure("hand_unavailable", {"reason": "busy", "channel": busy[0]}))
             return handle
         try:
-            controller = self.GOALS[goal](self, params)
+            controller = self.GOALS[goal].controller(self, params)
         except GoalError as error:
             handle.fail(self.scene.time, error.failure)
             return handle

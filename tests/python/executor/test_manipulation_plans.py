@@ -33,7 +33,7 @@ def test_switching_the_hot_plate_on_and_off(kb, sim):
     off = executive.run("device_switched(hot_plate, off)", 1, time_limit=sim.time + 60)
     assert off.success and not sim.processes.is_on("hot_plate")
     assert off.statistics["navigation"]["count"] == 0
-    stats = execution_statistics(trace.events)
+    stats = execution_statistics(trace.events, kb.basic_goals)
     assert stats["navigation"].count >= 1 and stats["navigation"].total > 0.5
     assert stats["right arm"].count >= 4 and stats["right arm"].total > 0.3
 
