@@ -26,7 +26,10 @@
 :- use_module(plans).
 :- use_module(recovery).
 :- use_module(goal_inputs, [goal_inputs_check/1]).
-:- use_module(heuristics).
+:- use_module(heuristics, [designator_id/2, entity_object/2, container_part/2, closing_deferred/1]).
+:- use_module(heuristics/memory, [closing_deferred_add/1, closing_deferred_remove/1,
+                                  standing_pose_rejected_add/2, heuristics_memory_reset/0]).
+:- use_module(ontology, [object_property/3]).
 :- use_module(designators).
 :- use_module(beliefs).
 :- use_module(semantic_map, [semantic_map_file/1, semantic_map_load/1]).
@@ -276,9 +279,9 @@ tellable(entity_out_of_reach(_)).
 :- dynamic taken_by_/2.        % Object, the designator whose plan picked it up
 
 tell_fact(belief_holding(Hand, Entity)) :-
-    heuristics:entity_object(Entity, Object),
+    entity_object(Entity, Object),
     belief_holding(Hand, Object),
-    heuristics:designator_id(Entity, Id),
+    designator_id(Entity, Id),
     designator_current(Id, Taker),
     retractall(taken_by_(Object, _)),
     assertz(taken_by_(Object, Taker)).
@@ -286,7 +289,7 @@ tell_fact(belief_released(Hand)) :-
     belief_released(Hand).
 tell_fact(belief_placed(Entity, Spot)) :-
     placed_object(Entity, Object),
-    (   ontology:object_property(Object, size, [_, _, Height]) -> true ; Height = 0.0 ),
+    (   object_property(Object, size, [_, _, Height]) -> true ; Height = 0.0 ),
     object_placed(Object, Spot, Height).
 tell_fact(hands_checked) :-
     forall(( hand_holding(Hand, _),
@@ -296,22 +299,22 @@ tell_fact(hands_checked) :-
              Fingers \== [true, true] ),
            belief_released(Hand)).
 tell_fact(closing_deferred(Container)) :-
-    (   heuristics:closing_deferred(Container) -> true
-    ;   \+ heuristics:container_part(Container, _) -> true     % nothing to close
-    ;   assertz(heuristics:closing_deferred(Container))
+    (   closing_deferred(Container) -> true
+    ;   \+ container_part(Container, _) -> true     % nothing to close
+    ;   closing_deferred_add(Container)
     ).
 tell_fact(closing_done(Container)) :-
-    retractall(heuristics:closing_deferred(Container)).
+    closing_deferred_remove(Container).
 tell_fact(standing_pose_rejected([X, Y|_])) :-
-    assertz(heuristics:standing_pose_rejected(X, Y)).
+    standing_pose_rejected_add(X, Y).
 tell_fact(entity_released(Entity0)) :-      % every hand that holds it (both for a pot)
-    heuristics:designator_id(Entity0, Entity),
+    designator_id(Entity0, Entity),
     (   designator_reference(Entity, Object)
     ->  forall(hand_holding(Hand, Object), belief_released(Hand))
     ;   true
     ).
 tell_fact(entity_out_of_reach(Entity0)) :-
-    heuristics:designator_id(Entity0, Entity),
+    designator_id(Entity0, Entity),
     (   designator_reference(Entity, Object)
     ->  object_unreached(Object)
     ;   true
@@ -320,7 +323,7 @@ tell_fact(entity_out_of_reach(Entity0)) :-
 % reference of the designator that took it (one that matched it while it was held lets
 % go).
 tell_fact(object_moved(Entity0)) :-
-    heuristics:designator_id(Entity0, Entity),
+    designator_id(Entity0, Entity),
     (   designator_reference(Entity, Object)
     ->  (   hand_holding(_, Object)
         ->  (   \+ taken_by(Object, Entity)
@@ -337,13 +340,13 @@ tell_fact(object_moved(Entity0)) :-
 % put at no longer fits the designator's description (a spot of another's cover), what
 % the designator's plan picked up.
 placed_object(Entity, Object) :-
-    heuristics:designator_id(Entity, Id),
+    designator_id(Entity, Id),
     (   designator_reference(Id, Object0)
     ->  Object = Object0
     ;   taken_by(Object0, Id),
         believed_object(Object0)
     ->  Object = Object0
-    ;   heuristics:entity_object(Id, Object)      % throws object_not_found
+    ;   entity_object(Id, Object)      % throws object_not_found
     ).
 
 %   taken_by(?Object, +Designator): the designator (or a version of it) is the one
@@ -422,10 +425,7 @@ input_value(Name, Options, Key-_, Value) :-
 executive_reset :-
     beliefs_reset,
     designators_reset,
-    retractall(heuristics:designator_memo(_, _)),
-    retractall(heuristics:grip_record(_, _, _, _)),
-    retractall(heuristics:closing_deferred(_)),
-    retractall(heuristics:standing_pose_rejected(_, _)),
+    heuristics_memory_reset,
     retractall(taken_by_(_, _)).
 
 %!  executive_world(+File) is det.
@@ -603,7 +603,7 @@ plan_slot_value(Name, Index, Slots, Key, Value) :-
     (   \+ memberchk(Key, [monitor, recover]),
         get_dict(Key, Slots, Value0)
     ->  Value = Value0
-    ;   findall(V, plans:plan_slot(Name, Key, V), Values),
+    ;   findall(V, plan_slot(Name, Key, V), Values),
         nth1(Index, Values, Value)
     ).
 

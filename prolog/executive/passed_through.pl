@@ -18,7 +18,7 @@
 :- use_module('../plans', [plan_check/0, plan_slot/3, subgoal_of/2, goal_level/2, basic_goal/2]).
 :- use_module('../beliefs', [robot_state_update/1, belief_frame/3, objects_unseen/1]).
 :- use_module('../geometry', [geometry_connect/1, geometry_disconnect/0]).
-:- use_module('../heuristics', []).
+:- use_module('../heuristics', [robot_parameter/2]).
 :- use_module('../transformations', [transformation_names/2]).
 :- use_module('../user_files', [user_file_load/1]).
 :- use_module('../failure_kinds', [failure_kind/1]).
@@ -69,7 +69,7 @@ executive_percepts(Percepts, Time, Expected) :- belief_frame(Percepts, Time, Exp
 executive_unseen(Objects) :- objects_unseen(Objects).
 executive_connect(Oracle) :- geometry_connect(Oracle).
 executive_disconnect :- geometry_disconnect.
-executive_percept_period(Seconds) :- heuristics:robot_parameter(percept_period, Seconds).
+executive_percept_period(Seconds) :- robot_parameter(percept_period, Seconds).
 executive_failure_kinds(Kinds) :- findall(K, failure_kind(K), Kinds).
 executive_subgoal(Name, Sub) :- subgoal_of(Name, Sub).
 executive_goal_level(Name, Level) :- goal_level(Name, Level).

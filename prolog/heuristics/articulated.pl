@@ -25,15 +25,14 @@
                                   furniture_local/5]).
 :- use_module('../beliefs', [belief_now/1, robot_base_pose/1]).
 :- use_module(navigation, [floor_free/2]).
+:- use_module(core, [robot_parameter/2, throw_failure/2, empty_hand/1]).
 
 /** <module> Heuristics of opening and closing doors and drawers
 
 Which hand opens or closes a part, where its handle is taken and let go, the path the
 hand follows and, for drawers, where the base steps back to while pulling and how the
-front is pushed shut. The geometry is in articulations.pl; the core helpers
-(empty_hand/1, robot_parameter/2, ...) are called in module heuristics, which imports
-this module. Containers left open for a plan above to close are in
-heuristics:closing_deferred/1.
+front is pushed shut. The geometry is in articulations.pl. Containers left open for a
+plan above to close are in heuristics_memory:closing_deferred/1.
 
     ?- articulated_heuristics:handle_grip(cupboard_door, right, Approach, Handle, Grasp).
 */
@@ -64,15 +63,15 @@ drawer(Part) :-
 articulation_hand(Part, Hand) :-
     drawer(Part),
     !,
-    (   heuristics:empty_hand(right) -> Hand = right
-    ;   heuristics:empty_hand(left) -> Hand = left
-    ;   heuristics:throw_failure(hand_unavailable, _{part: Part})
+    (   empty_hand(right) -> Hand = right
+    ;   empty_hand(left) -> Hand = left
+    ;   throw_failure(hand_unavailable, _{part: Part})
     ).
 articulation_hand(Part, Hand) :-
     (   hinge(Part, left) -> Hand = left ; Hand = right ),
-    (   heuristics:empty_hand(Hand)
+    (   empty_hand(Hand)
     ->  true
-    ;   heuristics:throw_failure(hand_unavailable, _{part: Part, hand: Hand})
+    ;   throw_failure(hand_unavailable, _{part: Part, hand: Hand})
     ).
 
 %!  closing_hand_free(+Part) is semidet.
@@ -82,7 +81,7 @@ articulation_hand(Part, Hand) :-
 
 closing_hand_free(Part) :-
     (   drawer(Part)
-    ->  once(heuristics:empty_hand(_))
+    ->  once(empty_hand(_))
     ;   catch(articulation_hand(Part, _), plan_failure(hand_unavailable, _), fail)
     ).
 
@@ -102,7 +101,7 @@ expected_opening(Part, Target, Opening) :-
 
 perception_deadline(Time) :-
     belief_now(Now),
-    heuristics:robot_parameter(percept_period, P),
+    robot_parameter(percept_period, P),
     Time is Now + 1.2*P.
 
 %!  handle_grip(+Part, +Hand, -Approach, -Handle, -Grasp) is det.
@@ -114,7 +113,7 @@ handle_grip(Part, _Hand, [AX, AY, HZ], [HX, HY, HZ], grasp(side, Yaw)) :-
     articulation_opening(Part, Opening),
     handle_position(Part, Opening, [HX, HY, HZ]),
     handle_yaw(Part, Opening, Yaw),
-    heuristics:robot_parameter(handle_approach, A),
+    robot_parameter(handle_approach, A),
     AX is HX - cos(Yaw)*A,
     AY is HY - sin(Yaw)*A.
 
@@ -152,7 +151,7 @@ handle_pregrasp_opening(Part, Opening) :-
 
 handle_retreat(Part, [X, Y, Z|_], [RX, RY, Z]) :-
     handle_normal(Part, 0.0, [NX, NY]),
-    heuristics:robot_parameter(handle_approach, A),
+    robot_parameter(handle_approach, A),
     RX is X + NX*A,
     RY is Y + NY*A.
 
@@ -255,9 +254,9 @@ pulled(Drawer, [X, Y, Z], [PX, PY, Z]) :-
 %   @throws plan_failure(hand_unavailable, Context) if neither hand is empty.
 
 drawer_push(Drawer, Hand, [BX, BY, Yaw], [SX, SY, Z], [EX, EY, Z], grasp(side, Yaw)) :-
-    (   heuristics:empty_hand(left) -> Hand = left
-    ;   heuristics:empty_hand(right) -> Hand = right
-    ;   heuristics:throw_failure(hand_unavailable, _{part: Drawer})
+    (   empty_hand(left) -> Hand = left
+    ;   empty_hand(right) -> Hand = right
+    ;   throw_failure(hand_unavailable, _{part: Drawer})
     ),
     furniture_size(Drawer, [D, W|_]),
     furniture_pose(Drawer, [_, _, FYaw]),
@@ -269,7 +268,7 @@ drawer_push(Drawer, Hand, [BX, BY, Yaw], [SX, SY, Z], [EX, EY, Z], grasp(side, Y
     (   Hand == left -> Side0 is BV - 0.22 ; Side0 is BV + 0.22 ),
     Edge is W/2 - 0.04,
     Side is max(-Edge, min(Edge, Side0)),
-    heuristics:robot_parameter(push_reach, Reach),
+    robot_parameter(push_reach, Reach),
     SU is Face + Opening + 0.085,
     EU is max(Face + 0.02, BU - Reach),         % a drawer pulled far out: pushed part way
     furniture_world(Drawer, SU, Side, SX, SY),

@@ -23,6 +23,8 @@
 :- use_module('../beliefs').
 :- use_module('../ontology', [object_property/3]).
 :- use_module(grasping, [held_grasp/3, hands_shifted/5]).
+:- use_module(core, [robot_parameter/2, throw_failure/2, designator_id/2, held_with/2]).
+:- use_module(standing_poses, [standing_pose_for_point/3, standing_pose_for_point/5]).
 
 /** <module> Heuristics of the cooking plans: switches, water, stirring, pouring
 
@@ -32,8 +34,11 @@
 full_fraction(0.6).
 press_depth(0.015).
 
-%   switch_hand(+Device, -Hand): the right hand, or the left when the right one holds
-%   something (the spoon, while the pasta cooks).
+%!  switch_hand(+Device, -Hand) is det.
+%
+%   The right hand, or the left when the right one holds something (the spoon, while
+%   the pasta cooks).
+
 switch_hand(_Device, Hand) :-
     (   member(Hand, [right, left]),
         hand_free(Hand)
@@ -48,7 +53,7 @@ switch_hand(_Device, Hand) :-
 
 switch_press(Device, Hand, Pose, [X, Y, ZA], [X, Y, ZP]) :-
     device_switch_position(Device, [X, Y, Z]),
-    heuristics:standing_pose_for_point([X, Y], Hand, Pose),
+    standing_pose_for_point([X, Y], Hand, Pose),
     press_depth(D),
     ZP is Z + 0.035 - D,
     ZA is Z + 0.12.
@@ -62,8 +67,16 @@ device_state(Device, on) :-
 device_state(Device, off) :-
     \+ device_believed_on(Device).
 
+%!  under_tap_location(+Container, -Location) is det.
+%
+%   The location designator of a spot in the sink under the tap's spout.
+
 under_tap_location(_Container, some(location, [in(sink), near(Spout)])) :-
     tap_spout_position(tap, Spout).
+
+%!  fill_timeout(+Container, -Seconds) is det.
+%
+%   How long filling Container under the tap may take.
 
 fill_timeout(_Container, 90.0).
 
@@ -76,6 +89,10 @@ entity_object_now(Entity, Object) :-
     ;   atom(Entity), Object = Entity
     ).
 
+%!  container_full(+Container) is semidet.
+%
+%   The container (a designator or an object) is believed filled to the full fraction.
+
 container_full(Container) :-
     entity_object_now(Container, Object),
     object_property(Object, fill_level, Level),
@@ -83,15 +100,27 @@ container_full(Container) :-
     full_fraction(F),
     Level >= F.
 
+%!  container_empty(+Container) is semidet.
+%
+%   The container is believed (nearly) empty.
+
 container_empty(Container) :-
     entity_object_now(Container, Object),
     object_property(Object, fill_level, Level),
     number(Level),
     Level < 0.05.
 
+%!  content_boiling(+Container) is semidet.
+%
+%   What the container holds is believed boiling.
+
 content_boiling(Container) :-
     entity_object_now(Container, Object),
     object_property(Object, boiling, true).
+
+%!  content_cooked(+Container) is semidet.
+%
+%   The container is believed to hold cooked pasta.
 
 content_cooked(Container) :-
     entity_object_now(Container, Object),
@@ -99,8 +128,12 @@ content_cooked(Container) :-
     is_list(Content),
     memberchk(cooked_pasta, Content).
 
+%!  stirring_tool(-Designator) is det.
+%
+%   The designator of a clean wooden spoon, the same one for the whole run.
+
 stirring_tool(Tool) :-
-    heuristics:designator_id(some(entity, [type(wooden_spoon), status(clean)]), Tool).
+    designator_id(some(entity, [type(wooden_spoon), status(clean)]), Tool).
 
 %!  stirring_circle(+Container, +Hand, -Pose, -Look, -Above, -Circle, -Asides) is det.
 %
@@ -117,16 +150,16 @@ stirring_circle(Container, Hand, Pose, [X, Y, ZT], [X, Y, ZA], Circle, Asides) :
     entity_object_now(Container, Object),
     object_pose(Object, [X, Y, Z|_]),
     (   object_property(Object, size, [_, _, H]) -> true ; H = 0.14 ),
-    heuristics:robot_parameter(nearer_step, Nearer),
-    heuristics:standing_pose_for_point([X, Y], Hand, Nearer, Pose, _),
+    robot_parameter(nearer_step, Nearer),
+    standing_pose_for_point([X, Y], Hand, Nearer, Pose, _),
     ZT is Z + H/2,
     ZA is ZT + 0.14,
     ZS is ZT + 0.08,
     numlist(0, 7, Is),
     maplist(circle_point(X, Y, ZS, 0.04), Is, Circle),
     Pose = [_, _, Yaw],
-    heuristics:robot_parameter(stir_aside, D),
-    heuristics:robot_parameter(stir_aside_back, B),
+    robot_parameter(stir_aside, D),
+    robot_parameter(stir_aside_back, B),
     (   Hand == left -> Sign = 1 ; Sign = -1 ),
     findall([AX, AY, AZ],
             ( member(F-DZ-FB, [1.0-0.0-1.0, 0.75-0.0-1.0, 1.0-0.1-1.25, 0.5-0.0-0.75]),
@@ -150,9 +183,9 @@ circle_point(X, Y, Z, R, I, [PX, PY, Z]) :-
 
 holding_hand(Entity, Hand) :-
     (   entity_object_now(Entity, Object),
-        heuristics:held_with(Object, H)
+        held_with(Object, H)
     ->  Hand = H
-    ;   heuristics:throw_failure(entity_lost, _{entity: Entity})
+    ;   throw_failure(entity_lost, _{entity: Entity})
     ).
 
 %!  pouring_pose(+From, +To, +Hand, -Pose, -Above, -Turn) is det.
@@ -167,12 +200,12 @@ holding_hand(Entity, Hand) :-
 pouring_pose(From, To, Hand, [SX, SY, SYaw], [X, Y, Z], Turn) :-
     entity_object_now(To, Target),
     object_pose(Target, [X0, Y0, Z0|_]),
-    heuristics:standing_pose_for_point([X0, Y0], Hand, [SX, SY, SYaw]),
+    standing_pose_for_point([X0, Y0], Hand, [SX, SY, SYaw]),
     pour_turn(Hand, Turn),
     entity_object_now(From, Held),
     (   object_property(Held, size, [_, _, H]) -> true ; H = 0.2 ),
-    heuristics:robot_parameter(pour_opening_offset, K),
-    heuristics:robot_parameter(pour_above, Above),
+    robot_parameter(pour_opening_offset, K),
+    robot_parameter(pour_above, Above),
     Side is sign(Turn)*K*H,
     X is X0 - sin(SYaw)*Side,
     Y is Y0 + cos(SYaw)*Side,
@@ -185,12 +218,12 @@ pouring_pose(From, To, Hand, [SX, SY, SYaw], [X, Y, Z], Turn) :-
 %   base by pour_approach_back.
 
 pouring_approach([_, _, Yaw], [X, Y, Z], [NX, NY, Z]) :-
-    heuristics:robot_parameter(pour_approach_back, Back),
+    robot_parameter(pour_approach_back, Back),
     NX is X - cos(Yaw)*Back,
     NY is Y - sin(Yaw)*Back.
 
 pour_turn(Hand, Turn) :-
-    heuristics:robot_parameter(pour_turn, T),
+    robot_parameter(pour_turn, T),
     (   robot_state(wrist, Wrists),
         is_dict(Wrists),
         get_dict(Hand, Wrists, Angle),
@@ -209,13 +242,13 @@ pour_turn(Hand, Turn) :-
 two_hand_pouring_pose(From, To, [SX, SY, Yaw]) :-
     entity_object_now(To, Target),
     object_pose(Target, [X0, Y0|_]),
-    heuristics:standing_pose_for_point([X0, Y0], both, [_, _, Yaw]),
+    standing_pose_for_point([X0, Y0], both, [_, _, Yaw]),
     entity_object_now(From, Held),
     object_pose(Held, [OX, OY|_]),
     robot_base_pose([BX, BY, BYaw]),
     DX is cos(BYaw)*(OX - BX) + sin(BYaw)*(OY - BY),     % From in the base's frame
     DY is -sin(BYaw)*(OX - BX) + cos(BYaw)*(OY - BY),
-    heuristics:robot_parameter(pour_two_hand_short, Short),
+    robot_parameter(pour_two_hand_short, Short),
     CX is X0 - cos(Yaw)*Short,
     CY is Y0 - sin(Yaw)*Short,
     SX is CX - (cos(Yaw)*DX - sin(Yaw)*DY),
@@ -237,8 +270,8 @@ two_hand_pouring_hands(From, To, Left, Right, Grasps, [CX, CY, LZ], Tilt) :-
     robot_base_pose([_, _, Yaw]),
     entity_object_now(From, Held),
     held_grasp(Held, both, Grasps),
-    heuristics:robot_parameter(pour_two_hand_short, Short),
-    heuristics:robot_parameter(pour_two_hand_tilt, Tilt),
+    robot_parameter(pour_two_hand_short, Short),
+    robot_parameter(pour_two_hand_tilt, Tilt),
     CX is X0 - cos(Yaw)*Short,
     CY is Y0 - sin(Yaw)*Short,
     hands_shifted(Held, [CX, CY], 0.0, Left, Right),

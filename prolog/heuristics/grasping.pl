@@ -25,15 +25,17 @@
 :- use_module('../ontology', [object_property/3]).
 :- use_module('../semantic_map', [furniture/2, furniture_size/2, furniture_pose/2,
                                    container_region/4]).
+:- use_module(core, [robot_parameter/2, throw_failure/2, entity_object/2, hand_position/2,
+                     grasp_parts/3, furniture_at_point/2, local_point/3]).
+:- use_module(memory, [grip_record/4, grip_record_put/4]).
 
 /** <module> Heuristics of gripping, lifting, carrying and putting down
 
 The grip, lift, retract and drop points of the manipulation plans, for one hand or
-both. The grasp a hand holds an entity with is remembered in heuristics:grip_record/4
-(relative to the robot's heading, with the grip's height above the object's centre),
-so that the entity is put down at the height it was taken from and the hand withdraws
-along its approach. The core helpers (entity_object/2, hand_position/2,
-robot_parameter/2, ...) are called in module heuristics, which imports this module.
+both. The grasp a hand holds an entity with is remembered in
+heuristics_memory:grip_record/4 (relative to the robot's heading, with the grip's
+height above the object's centre), so that the entity is put down at the height it was
+taken from and the hand withdraws along its approach.
 
     ?- heuristics:designator_id(some(entity, [type(cup)]), Cup),
        grasping_heuristics:release_opening(Cup, Opening).
@@ -58,7 +60,7 @@ robot_parameter/2, ...) are called in module heuristics, which imports this modu
 %   @throws plan_failure(location_unreachable, Context) if no trajectory reaches it.
 
 grip_trajectory(Entity, Hand, Entry, Approach, Grip, Grasp) :-
-    heuristics:entity_object(Entity, Object),
+    entity_object(Entity, Object),
     (   designator_solution(some(trajectory, [collision_free, gripable_at(Object), reachable_with(Hand)]), T)
     ->  get_dict(approach, T, Approach),
         get_dict(grip, T, Grip),
@@ -67,7 +69,7 @@ grip_trajectory(Entity, Hand, Entry, Approach, Grip, Grasp) :-
         Grasp = grasp(Type, Yaw),
         entry_point(Type, Object, Approach, Entry),
         record_grip(Object, Hand, Grasp, Grip)
-    ;   heuristics:throw_failure(location_unreachable, _{entity: Object, hand: Hand})
+    ;   throw_failure(location_unreachable, _{entity: Object, hand: Hand})
     ).
 
 %   Out of the furniture the object is in, along the robot's heading (it stands facing
@@ -79,7 +81,7 @@ entry_point(top, Object, Approach, Entry) :-
     furniture_size(F, [Depth|_]),
     robot_base_pose([_, _, Heading]),
     !,
-    heuristics:robot_parameter(entry_margin, Margin),
+    robot_parameter(entry_margin, Margin),
     Approach = [AX, AY, AZ],
     UX is cos(Heading), UY is sin(Heading),
     Inside is (AX - FX)*UX + (AY - FY)*UY + Depth/2,
@@ -101,15 +103,15 @@ entry_point(_, _, Approach, Approach).
 %   @throws plan_failure(location_unreachable, Context) if no trajectory reaches it.
 
 two_hand_grip(Entity, LeftApproach, RightApproach, LeftGrip, RightGrip, Grasps) :-
-    heuristics:entity_object(Entity, Object),
+    entity_object(Entity, Object),
     object_property(Object, handles, Handles), !,
     handle_grips(Object, Handles, LeftGrip, RightGrip, Grasps),
-    heuristics:robot_parameter(approach_height, A),
+    robot_parameter(approach_height, A),
     above(LeftGrip, A, LeftApproach),
     above(RightGrip, A, RightApproach),
     record_grip(Object, both, Grasps, LeftGrip).
 two_hand_grip(Entity, LeftApproach, RightApproach, LeftGrip, RightGrip, Grasps) :-
-    heuristics:entity_object(Entity, Object),
+    entity_object(Entity, Object),
     (   designator_solution(some(trajectory, [collision_free, gripable_at(Object), reachable_with(both)]), T)
     ->  get_dict(left_approach, T, LeftApproach),
         get_dict(right_approach, T, RightApproach),
@@ -119,7 +121,7 @@ two_hand_grip(Entity, LeftApproach, RightApproach, LeftGrip, RightGrip, Grasps) 
         get_dict(right_yaw, T, RightYaw),
         Grasps = grasp(side, LeftYaw)-grasp(side, RightYaw),
         record_grip(Object, both, Grasps, LeftGrip)
-    ;   heuristics:throw_failure(location_unreachable, _{entity: Object, hand: both})
+    ;   throw_failure(location_unreachable, _{entity: Object, hand: both})
     ).
 
 %   handle_grips(+Object, +Handles, -Left, -Right, -Grasps): top grasps of the two
@@ -154,13 +156,12 @@ record_grip(Object, Hand, Grasp, [GX, GY, GZ]) :-
     Left is -sin(Heading)*DX + cos(Heading)*DY,
     Above is GZ - OZ,
     relative_grasp(Grasp, Relative),
-    retractall(heuristics:grip_record(Object, _, _, _)),
-    assertz(heuristics:grip_record(Object, Hand, Relative, offset(Ahead, Left, Above))).
+    grip_record_put(Object, Hand, Relative, offset(Ahead, Left, Above)).
 
 %   grip_offset(+Object, -Ahead, -Left, -Above): where the held object's centre is from
 %   the grip point, in the robot's frame (zero when the grip was not recorded).
 grip_offset(Object, Ahead, Left, Above) :-
-    (   heuristics:grip_record(Object, _, _, offset(Ahead, Left, Above))
+    (   grip_record(Object, _, _, offset(Ahead, Left, Above))
     ->  true
     ;   Ahead = 0.0, Left = 0.0, Above = 0.0
     ).
@@ -184,10 +185,13 @@ absolute_grasp(grasp(Type, Relative), grasp(Type, Yaw)) :-
     Yaw is atan2(sin(Yaw0), cos(Yaw0)).
 absolute_grasp(Grasp, Grasp).
 
-%   held_grasp(+Object, +Hand, -Grasp): the grasp the hand holds Object with, as a
-%   grasp term for the robot's heading now.
+%!  held_grasp(+Object, +Hand, -Grasp) is det.
+%
+%   The grasp the hand holds Object with, as a grasp term for the robot's heading now
+%   (top where the grip was not recorded).
+
 held_grasp(Object, _Hand, Grasp) :-
-    (   heuristics:grip_record(Object, _, Relative, _)
+    (   grip_record(Object, _, Relative, _)
     ->  absolute_grasp(Relative, Grasp)
     ;   Grasp = top
     ).
@@ -214,20 +218,20 @@ object_height(Object, H) :-
 %   @throws plan_failure(hand_unavailable, Context) if the hand's position is unknown.
 
 lift_position(Entity, Hand, [X, Y, Z], Grasp) :-
-    heuristics:entity_object(Entity, Object),
-    heuristics:hand_position(Hand, [X, Y, Z0]),
-    (   heuristics:furniture_at_point([X, Y], Furniture),
+    entity_object(Entity, Object),
+    hand_position(Hand, [X, Y, Z0]),
+    (   furniture_at_point([X, Y], Furniture),
         furniture(Furniture, drawer)
-    ->  heuristics:robot_parameter(lift_height_drawer, H0),
-        heuristics:robot_parameter(drawer_rim_clearance, Clearance),
+    ->  robot_parameter(lift_height_drawer, H0),
+        robot_parameter(drawer_rim_clearance, Clearance),
         once(container_region(Furniture, _, _, Rim)),
         grip_height(Object, top, Grip),
         H is max(H0, Rim + Clearance + Grip - Z0)
     ;   object_location(Object, in(Container)),
         \+ furniture(Container, sink),     % open above
         depth_inside_furniture([X, Y], Depth), Depth > 0.0
-    ->  heuristics:robot_parameter(lift_height_inside, H)
-    ;   heuristics:robot_parameter(lift_height, H)
+    ->  robot_parameter(lift_height_inside, H)
+    ;   robot_parameter(lift_height, H)
     ),
     Z is Z0 + H,
     held_grasp(Object, Hand, Grasp).
@@ -246,13 +250,13 @@ lift_position(Entity, Hand, [X, Y, Z], Grasp) :-
 %   @throws plan_failure(hand_unavailable, Context) if a hand's position is unknown.
 
 two_hand_lift(Entity, [LX, LY, LZU]-[RX, RY, RZU], Lift, Grasps) :-
-    heuristics:entity_object(Entity, Object),
+    entity_object(Entity, Object),
     held_grasp(Object, both, Grasps),
-    heuristics:hand_position(left, [LX, LY, LZ0]),
-    heuristics:hand_position(right, [RX, RY, RZ0]),
-    heuristics:robot_parameter(two_hand_lift_height, H0),
-    heuristics:robot_parameter(two_hand_carry_bottom, Bottom),
-    heuristics:robot_parameter(two_hand_lift_pull, MaxPull),
+    hand_position(left, [LX, LY, LZ0]),
+    hand_position(right, [RX, RY, RZ0]),
+    robot_parameter(two_hand_lift_height, H0),
+    robot_parameter(two_hand_carry_bottom, Bottom),
+    robot_parameter(two_hand_lift_pull, MaxPull),
     object_pose(Object, [_, _, OZ|_]),
     object_height(Object, OH),
     Base is OZ - OH/2,
@@ -302,10 +306,10 @@ rim_rise(Object, Bottom, Rise) :-
 %   @throws plan_failure(hand_unavailable, Context) if the hand's position is unknown.
 
 retract_points(Entity, Hand, Out, [CX, CY, CZ], Grasp) :-
-    heuristics:entity_object(Entity, Object),
+    entity_object(Entity, Object),
     held_grasp(Object, Hand, Grasp),
-    heuristics:hand_position(Hand, [X, Y, Z]),
-    (   heuristics:grasp_parts(Grasp, _, Yaw), number(Yaw) -> true ; robot_base_pose([_, _, Yaw]) ),
+    hand_position(Hand, [X, Y, Z]),
+    (   grasp_parts(Grasp, _, Yaw), number(Yaw) -> true ; robot_base_pose([_, _, Yaw]) ),
     depth_inside_furniture([X, Y], Depth),
     grip_offset(Object, Ahead0, Left, _),
     Ahead is max(0.0, Ahead0),
@@ -331,7 +335,7 @@ retract_points(Entity, Hand, Out, [CX, CY, CZ], Grasp) :-
 %   @throws plan_failure(hand_unavailable, Context) if the hand's position is unknown.
 
 raised_point(Hand, Rise, [X, Y, Z]) :-
-    heuristics:hand_position(Hand, [X, Y, Z0]),
+    hand_position(Hand, [X, Y, Z0]),
     Z is Z0 + Rise.
 
 %!  two_hand_retreat(+Entity, -Left, -Right, -Grasps) is det.
@@ -344,9 +348,9 @@ raised_point(Hand, Rise, [X, Y, Z]) :-
 %   @throws plan_failure(hand_unavailable, Context) if a hand's position is unknown.
 
 two_hand_retreat(Entity, Left, Right, Grasps) :-
-    heuristics:entity_object(Entity, Object),
+    entity_object(Entity, Object),
     held_grasp(Object, both, Grasps),
-    heuristics:robot_parameter(two_hand_retreat_height, Rise),
+    robot_parameter(two_hand_retreat_height, Rise),
     raised_point(left, Rise, Left),
     raised_point(right, Rise, Right).
 
@@ -359,13 +363,13 @@ two_hand_retreat(Entity, Left, Right, Grasps) :-
 %   @throws plan_failure(hand_unavailable, Context) if the hand's position is unknown.
 
 withdraw_distance(Hand, [OX, OY|_], Distance) :-
-    heuristics:hand_position(Hand, [X, Y|_]),
+    hand_position(Hand, [X, Y|_]),
     Distance is min(0.4, max(0.05, sqrt((X - OX)**2 + (Y - OY)**2))).
 
 depth_inside_furniture(XY, Depth) :-
-    (   heuristics:furniture_at_point(XY, Furniture),
+    (   furniture_at_point(XY, Furniture),
         \+ furniture(Furniture, table)
-    ->  heuristics:local_point(Furniture, XY, [U, _]),
+    ->  local_point(Furniture, XY, [U, _]),
         furniture_size(Furniture, [D|_]),
         Depth is max(0.0, D/2 - U)
     ;   Depth = 0.0
@@ -382,7 +386,7 @@ depth_inside_furniture(XY, Depth) :-
 %   the held grasp.
 
 drop_trajectory(Entity, Hand, Point, Approach, Put, Grasp) :-
-    heuristics:entity_object(Entity, Object),
+    entity_object(Entity, Object),
     held_grasp(Object, Hand, Grasp),
     (   robot_base_pose([_, _, Heading]) -> true ; Heading = 0.0 ),
     drop_points(Object, Point, Heading, Approach, Put).
@@ -394,8 +398,8 @@ drop_points(Object, [X, Y, Z], Heading, [HX, HY, ZA], [HX, HY, ZP]) :-
     grip_offset(Object, Ahead, Left, _),
     HX is X - Ahead*cos(Heading) + Left*sin(Heading),
     HY is Y - Ahead*sin(Heading) - Left*cos(Heading),
-    heuristics:robot_parameter(drop_approach, AH),
-    heuristics:robot_parameter(drop_clearance, C),
+    robot_parameter(drop_approach, AH),
+    robot_parameter(drop_clearance, C),
     ZP is Z + GH + C,
     ZA is ZP + AH.
 
@@ -407,7 +411,7 @@ drop_points(Object, [X, Y, Z], Heading, [HX, HY, ZA], [HX, HY, ZP]) :-
 
 drop_reachable_from(Object, Hand, Point, [BX, BY, Heading]) :-
     held_grasp(Object, Hand, Grasp),
-    heuristics:grasp_parts(Grasp, Type, _),
+    grasp_parts(Grasp, Type, _),
     atom(Type),
     drop_points(Object, Point, Heading, Approach, Put),
     forall(member(P, [Approach, Put]),
@@ -425,11 +429,11 @@ drop_reachable_from(Object, Hand, Point, [BX, BY, Heading]) :-
 %   @throws plan_failure(hand_unavailable, Context) if a hand's position is unknown.
 
 two_hand_drop(Entity, [X, Y, Z], [LX, LY, LZA], [RX, RY, RZA], L, R, Grasps) :-
-    heuristics:entity_object(Entity, Object),
+    entity_object(Entity, Object),
     held_grasp(Object, both, Grasps),
     object_pose(Object, [_, _, OZ|_]),
     object_height(Object, H),
-    heuristics:robot_parameter(approach_height, AH),
+    robot_parameter(approach_height, AH),
     DZ is Z + H/2 - OZ,
     hands_shifted(Object, [X, Y], DZ, L, R),
     L = [LX, LY, LZ], R = [RX, RY, RZ],
@@ -443,8 +447,8 @@ two_hand_drop(Entity, [X, Y, Z], [LX, LY, LZA], [RX, RY, RZA], L, R, Grasps) :-
 %   @throws plan_failure(hand_unavailable, Context) if a hand's position is unknown.
 
 hands_shifted(Object, [X, Y], DZ, [LX, LY, LZ], [RX, RY, RZ]) :-
-    heuristics:hand_position(left, [LX0, LY0, LZ0]),
-    heuristics:hand_position(right, [RX0, RY0, RZ0]),
+    hand_position(left, [LX0, LY0, LZ0]),
+    hand_position(right, [RX0, RY0, RZ0]),
     object_pose(Object, [OX, OY|_]),
     LX is LX0 - OX + X, LY is LY0 - OY + Y, LZ is LZ0 + DZ,
     RX is RX0 - OX + X, RY is RY0 - OY + Y, RZ is RZ0 + DZ.
@@ -457,11 +461,11 @@ hands_shifted(Object, [X, Y], DZ, [LX, LY, LZ], [RX, RY, RZ]) :-
 %   @throws plan_failure(hand_unavailable, Context) if the hand's position is unknown.
 
 retreat_position(Hand, Entity, Position, Grasp) :-
-    heuristics:entity_object(Entity, Object),
-    heuristics:hand_position(Hand, [X, Y, Z]),
+    entity_object(Entity, Object),
+    hand_position(Hand, [X, Y, Z]),
     held_grasp(Object, Hand, Grasp),
-    heuristics:robot_parameter(handle_approach, A),
-    (   heuristics:grasp_parts(Grasp, side, Yaw), number(Yaw)
+    robot_parameter(handle_approach, A),
+    (   grasp_parts(Grasp, side, Yaw), number(Yaw)
     ->  RX is X - A*cos(Yaw), RY is Y - A*sin(Yaw),
         Position = [RX, RY, Z]
     ;   RZ is Z + A,
@@ -473,7 +477,7 @@ retreat_position(Hand, Entity, Position, Grasp) :-
 %   How wide to open the fingers to let go: 2 cm wider than the entity, at most 12 cm.
 
 release_opening(Entity, Opening) :-
-    heuristics:entity_object(Entity, Object),
+    entity_object(Entity, Object),
     (   object_property(Object, size, [SX, SY|_]) -> W is min(SX, SY) ; W = 0.07 ),
     Opening is min(0.12, W + 0.02).
 
@@ -484,6 +488,6 @@ release_opening(Entity, Opening) :-
 %   keep clear of the next one in the drawer (9 cm apart).
 
 grip_opening(Entity, Opening) :-
-    heuristics:entity_object(Entity, Object),
+    entity_object(Entity, Object),
     (   object_property(Object, size, [SX, SY|_]) -> W is min(SX, SY) ; W = 0.07 ),
     Opening is max(0.06, min(0.09, W + 0.04)).

@@ -7,6 +7,7 @@
 :- use_module(library(lists), [member/2]).
 :- use_module('../beliefs', [object_location/2, object_pose/2, hand_holding/2]).
 :- use_module('../designators/entities', [entity_radius/2]).
+:- use_module(core, [robot_parameter/2]).
 
 /** <module> Heuristics of driving: what the base's floor plan must show besides furniture
 
@@ -44,7 +45,7 @@ footprint(Object, [X, Y, R, R]) :-
 
 floor_obstacles([X, Y|_], Rectangles) :-
     floor_obstacles(All),
-    heuristics:robot_parameter(floor_clearance, C),
+    robot_parameter(floor_clearance, C),
     exclude(under_base(X, Y, C), All, Rectangles).
 
 under_base(X, Y, C, [RX, RY, HX, HY]) :-
@@ -59,5 +60,5 @@ under_base(X, Y, C, [RX, RY, HX, HY]) :-
 
 floor_free(X, Y) :-
     floor_obstacles(Rectangles),
-    heuristics:robot_parameter(floor_clearance, C),
+    robot_parameter(floor_clearance, C),
     \+ ( member(R, Rectangles), under_base(X, Y, C, R) ).

@@ -13,11 +13,9 @@
 :- use_module('../articulations', [articulation_target/3, articulation_working_pose/3]).
 :- use_module('../beliefs', [robot_base_pose/1, object_location/2]).
 :- use_module('../ontology', [subclass_of/2]).
+:- use_module(core, [robot_parameter/2, hypot/3, working_side/4, world_point/3]).
 
 /** <module> Heuristics of searching: where to look, from where, and how to aim the camera
-
-The core helpers (robot_parameter/2, world_point/3, working_side/4, ...) are called
-in module heuristics, which imports this module.
 
     ?- searching_heuristics:view_pose(cupboard, Pose, Tilt).
 */
@@ -62,13 +60,13 @@ openable(Place) :-
 
 camera_angles_towards([X, Y, Z], Pan, Tilt) :-
     robot_base_pose([RX, RY, RYaw]),
-    heuristics:robot_parameter(camera_height, CH),
-    heuristics:robot_parameter(camera_behind_centre, CB),
+    robot_parameter(camera_height, CH),
+    robot_parameter(camera_behind_centre, CB),
     CX is RX - CB*cos(RYaw),
     CY is RY - CB*sin(RYaw),
     Bearing is atan2(Y - CY, X - CX),
     Pan is atan2(sin(Bearing - RYaw), cos(Bearing - RYaw)),
-    heuristics:hypot(X - CX, Y - CY, D),
+    hypot(X - CX, Y - CY, D),
     Tilt is atan2(CH - Z, D).
 
 %!  view_pose(+Place, -Pose, -Tilt) is det.
@@ -83,8 +81,8 @@ view_pose(Place, [X, Y, Yaw], Tilt) :-
     X is TX + cos(A)*Dist,
     Y is TY + sin(A)*Dist,
     Yaw is A + pi,
-    heuristics:robot_parameter(camera_height, CH),
-    heuristics:robot_parameter(camera_behind_centre, CB),
+    robot_parameter(camera_height, CH),
+    robot_parameter(camera_behind_centre, CB),
     Tilt is atan2(CH - TZ, Dist + CB).
 
 %!  view_pans(+Place, -Pans) is det.
@@ -99,12 +97,12 @@ view_pans(Place, Pans) :-
     HD is D/2, HW is W/2, ND is -HD, NW is -HW,
     findall(B,
             ( member(U-V, [HD-HW, HD-NW, ND-HW, ND-NW]),
-              heuristics:world_point(Place, [U, V], [CX, CY]),
+              world_point(Place, [U, V], [CX, CY]),
               B0 is atan2(CY - Y, CX - X) - Yaw,
               B is abs(atan2(sin(B0), cos(B0))) ),
             Bearings),
     max_list(Bearings, Half),
-    heuristics:robot_parameter(view_half_angle, View),
+    robot_parameter(view_half_angle, View),
     (   Half =< View
     ->  Pans = [0.0]
     ;   N is max(2, ceiling(Half / View)),
@@ -117,10 +115,10 @@ view_pans(Place, Pans) :-
 %   The base stands a view distance from the face it looks at, in direction A from the
 %   middle of the place: a table's half length or half width, as A points.
 view_distance(Place, A, Dist) :-
-    heuristics:robot_parameter(view_distance, D0),
+    robot_parameter(view_distance, D0),
     furniture_size(Place, [D, W|_]),
     (   furniture(Place, table)
-    ->  heuristics:robot_parameter(table_view_distance, DT),
+    ->  robot_parameter(table_view_distance, DT),
         furniture_pose(Place, [_, _, Yaw]),
         (   abs(cos(A - Yaw)) > 0.5 -> Half is D/2 ; Half is W/2 ),
         Dist is DT + Half
@@ -132,10 +130,10 @@ view_distance(Place, A, Dist) :-
 view_target(Place, [X, Y, Z]) :-
     furniture(Place, drawer), !,
     articulation_target(Place, open, Open),
-    heuristics:world_point(Place, [Open, 0.0], [X, Y]),
+    world_point(Place, [Open, 0.0], [X, Y]),
     (   container_region(Place, _, Z, _) -> true ; Z = 0.7 ).
 view_target(Place, [X, Y, Z]) :-
-    heuristics:world_point(Place, [0.0, 0.0], [X, Y]),
+    world_point(Place, [0.0, 0.0], [X, Y]),
     furniture_size(Place, [_, _, H|_]),
     (   aggregate_all(bag(B), container_region(Place, _, B, _), Bottoms),
         Bottoms = [_|_]
@@ -147,7 +145,7 @@ view_target(Place, [X, Y, Z]) :-
 view_direction(Place, [TX, TY], A) :-
     furniture(Place, table), !,
     (   robot_base_pose([RX, RY, _]) -> true ; RX = TX, RY is TY - 1.0 ),
-    heuristics:working_side(Place, [RX, RY], [NX, NY], _),
+    working_side(Place, [RX, RY], [NX, NY], _),
     A is atan2(NY, NX).
 view_direction(Place, _, Yaw) :-
     furniture_pose(Place, [_, _, Yaw]).

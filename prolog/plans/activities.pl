@@ -7,6 +7,7 @@
 */
 
 :- multifile plans:plan/2, plans:holds/1, plans:outcome_goal/1.
+:- use_module('../heuristics', [cover_item_placed/2]).
 
 plans:plan(set_the_table(Persons),
     plan{ level: activity,
@@ -30,7 +31,7 @@ plans:plan(cover_placed(Person, Type),
 
 plans:outcome_goal(cover_placed).
 plans:holds(cover_placed(Person, Type)) :-
-    heuristics:cover_item_placed(Person, Type).
+    cover_item_placed(Person, Type).
 
 % The paper's second activity (its Figure 7): the pot filled with tap water and put on
 % the hot plate, the colander into the sink while the water heats (the paper puts it

@@ -10,6 +10,7 @@ achieve/1 skips it when that state already holds.
 */
 
 :- multifile plans:plan/2, plans:holds/1.
+:- use_module('../heuristics', [arm_idle/1, robot_near_pose/1]).
 
 plans:plan(robot_at_pose([X, Y, Yaw]),
     plan{ level: basic_goal,
@@ -170,6 +171,6 @@ plans:plan(gripper_dry(Hand),
         }).
 
 plans:holds(robot_at_pose(Pose)) :-
-    heuristics:robot_near_pose(Pose).
+    robot_near_pose(Pose).
 plans:holds(arm_at_idle_pose(Hand)) :-
-    heuristics:arm_idle(Hand).
+    arm_idle(Hand).

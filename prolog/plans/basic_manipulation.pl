@@ -13,6 +13,7 @@ have few means to recover failures and leave most to the plans above them.
 */
 
 :- multifile plans:plan/2, plans:holds/1.
+:- use_module('../heuristics', [arm_idle/1, articulation_believed_at/2, empty_hand/1, entity_in_hand/2]).
 
 plans:plan(gripper_opened(Hand),
     plan{ level: basic_manipulation,
@@ -390,8 +391,8 @@ plans:plan(gripper_dried(Hand),
         }).
 
 plans:holds(entity_gripped(Entity, Hand)) :-
-    heuristics:entity_in_hand(Entity, Hand).
+    entity_in_hand(Entity, Hand).
 plans:holds(arms_idle) :-
-    forall(heuristics:empty_hand(Hand), heuristics:arm_idle(Hand)).
+    forall(empty_hand(Hand), arm_idle(Hand)).
 plans:holds(articulation_at_pos(Part, Position)) :-
-    heuristics:articulation_believed_at(Part, Position).
+    articulation_believed_at(Part, Position).

@@ -11,6 +11,7 @@ what the camera sees (the device's state, a container's fill level and content).
 */
 
 :- multifile plans:plan/2, plans:holds/1.
+:- use_module('../heuristics', [container_full/1, designator_id/2, device_state/2]).
 
 plans:plan(device_switched(Device, State),
     plan{ level: higher_level,
@@ -129,7 +130,7 @@ plans:plan(content_tipped_into(From, To),
         }).
 
 plans:holds(device_switched(Device, State)) :-
-    heuristics:device_state(Device, State).
+    device_state(Device, State).
 plans:holds(container_filled(Container0)) :-
-    heuristics:designator_id(Container0, Container),
-    heuristics:container_full(Container).
+    designator_id(Container0, Container),
+    container_full(Container).

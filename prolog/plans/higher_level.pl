@@ -11,6 +11,9 @@ goals prepare the world (open the cupboard) and stabilise it afterwards (close i
 */
 
 :- multifile plans:plan/2, plans:holds/1, plans:outcome_goal/1.
+:- use_module('../heuristics', [closing_deferred/1, container_closed_or_none/1, container_open_or_none/1,
+                                designator_has_reference/1, entity_at_location/2, entity_in_hand/2,
+                                location_litter/3]).
 
 % The paper's perceive goal: use the designator's reference if it is still valid, else
 % look from here, then at the places where such things are usually kept.
@@ -307,7 +310,7 @@ plans:plan(entity_closed(Container),
         }).
 
 plans:holds(entity_perceived(Entity)) :-
-    heuristics:designator_has_reference(Entity).
+    designator_has_reference(Entity).
 plans:outcome_goal(location_cleared).
 plans:outcome_goal(entity_transported).
 plans:outcome_goal(entity_placed_at_location).
@@ -316,25 +319,25 @@ plans:outcome_goal(entity_closed).
 plans:outcome_goal(deferred_containers_closed).
 
 plans:holds(entity_parked(Entity, _)) :-
-    \+ heuristics:entity_in_hand(Entity, any).
+    \+ entity_in_hand(Entity, any).
 plans:holds(location_cleared(Location, Entity)) :-
-    \+ heuristics:location_litter(Location, Entity, _).
+    \+ location_litter(Location, Entity, _).
 plans:holds(entity_transported(Entity, Location)) :-
-    heuristics:entity_at_location(Entity, Location).
+    entity_at_location(Entity, Location).
 plans:holds(entity_placed_at_location(Entity, Location)) :-
-    heuristics:entity_at_location(Entity, Location).
+    entity_at_location(Entity, Location).
 plans:holds(entity_picked_up(Entity, Hand)) :-
-    heuristics:entity_in_hand(Entity, Hand).
+    entity_in_hand(Entity, Hand).
 plans:holds(enclosing_entity_opened(_, Container)) :-
-    heuristics:container_open_or_none(Container).
+    container_open_or_none(Container).
 plans:holds(entity_opened(Container)) :-
-    heuristics:container_open_or_none(Container).
+    container_open_or_none(Container).
 plans:holds(entity_closed(Container)) :-
-    heuristics:container_closed_or_none(Container).
+    container_closed_or_none(Container).
 plans:holds(container_tidied(Container)) :-
-    (   heuristics:container_closed_or_none(Container)
+    (   container_closed_or_none(Container)
     ->  true
-    ;   heuristics:closing_deferred(Container)
+    ;   closing_deferred(Container)
     ).
 plans:holds(deferred_containers_closed) :-
-    \+ heuristics:closing_deferred(_).
+    \+ closing_deferred(_).

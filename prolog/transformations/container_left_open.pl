@@ -2,6 +2,7 @@
 :- use_module(library(lists), [append/3, member/2]).
 :- use_module(library(apply), [maplist/3]).
 :- use_module(transport, [step_places/2, closing_step/1]).
+:- use_module('../heuristics', [container_part/2]).
 
 /** <module> Container left open: one opening serves every item taken from it in a row
 
@@ -66,7 +67,7 @@ opened_once(Part0, Part) :-
     closing_at_end(Part0, _),
     step_places(Part0, Places),
     findall(tell(closing_deferred(C)),
-            ( member(C, Places), heuristics:container_part(C, _),
+            ( member(C, Places), container_part(C, _),
               \+ memberchk(tell(closing_deferred(C)), Steps0) ),
             Tells),
     Tells \== [],

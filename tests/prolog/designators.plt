@@ -391,10 +391,10 @@ test(one_location_designator_for_two_put_downs, true(D >= 0.1)) :-
     designator_bind(Fork, fork_1),
     designator_create(some(entity, [type(cooking_pot)]), Pot),
     designator_bind(Pot, cooking_pot_1),
-    heuristics:location_point(L, Pot, [PX, PY, PZ]),      % L extended with for(cooking_pot_1)
+    location_heuristics:location_point(L, Pot, [PX, PY, PZ]),      % L extended with for(cooking_pot_1)
     PZ1 is PZ + 0.07,
     belief_objects:object_update(cooking_pot_1, cooking_pot, [PX, PY, PZ1, 0.0], 2.0, []),
-    heuristics:location_point(L, Fork, [X, Y, _]),        % not where the pot now stands
+    location_heuristics:location_point(L, Fork, [X, Y, _]),        % not where the pot now stands
     D is sqrt((X - PX)**2 + (Y - PY)**2).
 
 % A plate in the right hand, its cover spot taken by a dirty cup: it waits on the same
@@ -410,7 +410,7 @@ test(plate_parked_beside_a_littered_cover, true(Hand-D == right-true)) :-
                                       matches(entity_cover_location(plate))]), Cover),
     heuristics:parking_spot(Cover, Plate, Hand, Spot0),
     heuristics:designator_id(Spot0, Spot),
-    heuristics:location_point(Spot, Plate, [X, Y, Z]),
+    location_heuristics:location_point(Spot, Plate, [X, Y, Z]),
     object_pose(Cup, [CX, CY, _, _]),
     (   Z =:= 0.74, sqrt((X - CX)**2 + (Y - CY)**2) > 0.15,
         \+ locations:location_holds([X, Y, Z], in_a_cover)      % nobody's spot
@@ -430,10 +430,10 @@ test(put_down_spot_with_a_free_standing_pose, true(Moved-Free == true-true)) :-
     heuristics:put_down_place(Worktop, Plate, right, P1, [SX, SY, _]),
     forall(( between(-10, 10, I), between(-4, 4, J) ),
            ( RX is SX + I*0.04, RY is SY + J*0.04,
-             assertz(heuristics:standing_pose_rejected(RX, RY)) )),
+             heuristics_memory:standing_pose_rejected_add(RX, RY) )),
     heuristics:put_down_place(Worktop, Plate, right, P2, [X2, Y2, _]),
-    (   \+ heuristics:rejected_near(X2, Y2) -> Free = true ; Free = false ),
-    retractall(heuristics:standing_pose_rejected(_, _)),
+    (   \+ heuristics_memory:standing_pose_rejected_near(X2, Y2) -> Free = true ; Free = false ),
+    heuristics_memory:heuristics_memory_reset,
     P1 = [A1, B1|_], P2 = [A2, B2|_],
     (   sqrt((A1 - A2)**2 + (B1 - B2)**2) > 0.1 -> Moved = true ; Moved = false ).
 
@@ -478,11 +478,11 @@ test(grip_pose_leaves_out_a_thing_on_the_floor, true(Clear == true)) :-
     kitchen,
     designator_create(some(entity, [type(cup), colour(red)]), Cup),
     designator_bind(Cup, cup_1),
-    heuristics:reachable_grip_standing_pose(Cup, right, [X1, Y1, _], _),
+    standing_pose_heuristics:reachable_grip_standing_pose(Cup, right, [X1, Y1, _], _),
     percept(plate, [X1, Y1, 0.01, 0.0], _{colour: white, status: clean}, P),
     belief_percepts([P], 5.0, [Fallen]),
     object_location(Fallen, on(floor)),
-    heuristics:reachable_grip_standing_pose(Cup, right, [X2, Y2, _], _),
+    standing_pose_heuristics:reachable_grip_standing_pose(Cup, right, [X2, Y2, _], _),
     (   ( abs(X2 - X1) >= 0.32 + 0.12 ; abs(Y2 - Y1) >= 0.32 + 0.12 ) -> Clear = true ; Clear = [X2, Y2] ).
 
 % A dirty cup standing on Alice's cup spot (litter) is not her cup: the cover's cup is

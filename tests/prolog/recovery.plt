@@ -99,10 +99,10 @@ test(put_down_stands_elsewhere_after_an_unreachable_spot, [true(D > 0.1)]) :-
     recovery_decision(entity_put_down(desig_1, desig_2, right), F, 1,
                       propagate(seq([tell(standing_pose_rejected(_)),
                                      achieve(entity_carried(desig_1, right))]))),
-    heuristics:put_down_standing_pose([2.5, 0.91, 0.74], right, Pose1),
+    standing_pose_heuristics:put_down_standing_pose([2.5, 0.91, 0.74], right, Pose1),
     format(string(Fact), "~k", [standing_pose_rejected(Pose1)]),
     executive_tell(Fact, ok),
-    heuristics:put_down_standing_pose([2.5, 0.91, 0.74], right, Pose2),
+    standing_pose_heuristics:put_down_standing_pose([2.5, 0.91, 0.74], right, Pose2),
     Pose1 = [X1, Y1|_], Pose2 = [X2, Y2|_],
     D is sqrt((X1 - X2)**2 + (Y1 - Y2)**2),
     executive:executive_reset.

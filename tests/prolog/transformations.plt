@@ -15,7 +15,7 @@ cover(P, T, achieve(cover_placed(P, T))).
 
 fresh :-
     kb_reset,
-    retractall(heuristics:designator_memo(_, _)).
+    heuristics_memory:heuristics_memory_reset.
 
 % --- the vocabulary and its selection
 
