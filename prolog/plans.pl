@@ -6,6 +6,7 @@
             goal_holds/1,             % +Goal
             goal_level/2,             % ?GoalName, ?Level
             plan_check/0,             % all plan clauses are well formed
+            check_node/1,             % +ControlStructure
             basic_goal/2              % ?Name, ?Params
           ]).
 :- use_module(library(error), [must_be/2, existence_error/2, domain_error/2, type_error/2]).
@@ -366,6 +367,13 @@ check_goal(Goal) :-
 
 check_failure_kind(Kind) :-
     (   failure_kind(Kind) -> true ; domain_error(failure_kind, Kind) ).
+
+%!  check_node(+ControlStructure) is det.
+%
+%   ControlStructure is a well-formed control structure: its achieved goals have plans,
+%   its performed goals are basic goals, its failure kinds are known.
+%
+%   @error domain_error(control_structure, Node) for a malformed part.
 
 check_node(Node) :-
     var(Node), !.

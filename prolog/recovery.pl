@@ -5,6 +5,8 @@
           ]).
 :- use_module(library(error), [must_be/2]).
 :- use_module(library(lists), [member/2]).
+:- use_module(beliefs, [failure_report/1]).
+:- use_module(plans, [goal_holds/1]).
 
 /** <module> Failure recovery: what a plan does with a failure that reaches it
 
@@ -64,10 +66,10 @@ recovery_decision(Goal, Recoveries, Failure, Attempt, Decision) :-
     atom_string(Kind, Kind0),
     format(string(GoalText), "~q", [Goal]),
     failure_context(Failure, Attempt, Context),
-    beliefs:failure_report(Failure.put(_{goal: GoalText, context: Context})),
+    failure_report(Failure.put(_{goal: GoalText, context: Context})),
     (   functor(Goal, Name, _),
         plans:outcome_goal(Name),
-        catch(plans:goal_holds(Goal), _, fail)
+        catch(goal_holds(Goal), _, fail)
     ->  Decision = return                 % achieved all the same: nothing to recover
     ;   member(recovery(Kind, Budget, Action), Recoveries),
         Attempt =< Budget

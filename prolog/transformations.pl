@@ -7,12 +7,15 @@
             transformations_active/1,     % -Names
             plan_transformed/3,           % +Plan0, -Plan, -Applied
             plan_transformed/4,           % +Names, +Plan0, -Plan, -Applied
-            transformation_check/0        % every rule's examples rewrite to well-formed plans
+            transformation_check/0,       % every rule's examples rewrite to well-formed plans
+            designator_for_rewrite/2      % +Description, -Id
           ]).
 :- use_module(library(error), [must_be/2]).
 :- use_module(library(lists), [member/2, reverse/2]).
 :- use_module(library(apply), [maplist/3, foldl/4, foldl/5, include/3]).
 :- use_module(library(yall)).
+:- use_module(plans, [check_node/1]).
+:- use_module(heuristics, [designator_id/2]).
 
 /** <module> Plan transformations: rewrite rules over plan terms (the paper's last section)
 
@@ -174,7 +177,7 @@ rule_rewrite(Name, Seq0, Plan) :-
     rewrite_checked(Name, Ref, Plan).
 
 rewrite_checked(Name, Ref, Plan) :-
-    catch(plans:check_node(Plan), error(Formal, _),
+    catch(check_node(Plan), error(Formal, _),
           ( clause_place(Ref, Place),
             throw(error(plan_error(plan_transformation(Name), Place, Formal), _)) )).
 
@@ -219,12 +222,14 @@ prolog:message(error(existence_error(transformation, Name), known(Known))) -->
     { atomic_list_concat(Known, ', ', Names) },
     [ 'Unknown transformation ~q: use ~w, or default, or none'-[Name, Names] ].
 
-%   designator_for_rewrite(+Description, -Id): the designator a rewrite refers to, the
-%   same id the plans of the description will use (heuristics:designator_id/2); while
-%   transformation_check/0 runs, the description itself, so that checking the rules
-%   creates no designator of the run.
+%!  designator_for_rewrite(+Description, -Id) is det.
+%
+%   The designator a rewrite refers to, the same id the plans of the description will
+%   use (designator_id/2); while transformation_check/0 runs, the description itself,
+%   so that checking the rules creates no designator of the run.
+
 designator_for_rewrite(Description, Id) :-
     (   nb_current('$transformation_check', true)
     ->  Id = Description
-    ;   heuristics:designator_id(Description, Id)
+    ;   designator_id(Description, Id)
     ).

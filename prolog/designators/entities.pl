@@ -22,6 +22,8 @@
                              object_pose/2, object_location/2, objects_at/2,
                              object_stale/1, object_out_of_reach/1, hand_holding/2,
                              object_seen_at/2]).
+:- use_module('../designators', [designator_solution/2, designator_description/2]).
+:- use_module(locations, [cover_location/3]).
 
 /** <module> Entity designators: which objects and pieces of furniture fit a description
 
@@ -257,7 +259,7 @@ holds(in_cover_of_other(Person), E) :-
     object_pose(E, [X, Y, Z|_]),
     seat(_, Seat, _),
     \+ person_seat(Person, Seat),
-    catch(locations:cover_location(Seat, E, [CX, CY, CZ]), error(_, _), fail),
+    catch(cover_location(Seat, E, [CX, CY, CZ]), error(_, _), fail),
     abs(Z - CZ) < 0.15,
     (X - CX)**2 + (Y - CY)**2 < 0.1**2,
     !.
@@ -297,7 +299,7 @@ entity_argument(Arg, Entity) :-
         ( object_type(Arg, _) ; furniture(Arg, _) ; person(Arg) )
     ->  Entity = Arg
     ;   designator_argument(Arg)
-    ->  (   designators:designator_solution(Arg, Entity0)
+    ->  (   designator_solution(Arg, Entity0)
         ->  Entity = Entity0
         ;   existence_error(entity, Arg)
         )
@@ -308,7 +310,7 @@ designator_argument(Arg) :-
     (   Arg = some(_, _)
     ->  true
     ;   atom(Arg),
-        designators:designator_description(Arg, _)
+        designator_description(Arg, _)
     ).
 
 %!  place_argument(+Argument, -Furniture) is nondet.
@@ -329,7 +331,7 @@ place_argument(Arg, F) :-
     ->  map_individual(Arg, F),
         furniture(F, _)
     ;   designator_argument(Arg)
-    ->  designators:designator_solution(Arg, F),
+    ->  designator_solution(Arg, F),
         furniture(F, _)
     ;   existence_error(furniture, Arg)
     ).

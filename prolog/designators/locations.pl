@@ -21,6 +21,7 @@
                                   articulation/3]).
 :- use_module('../beliefs', [objects_at/2, object_pose/2, object_type/2,
                              robot_base_pose/1, object_location/2]).
+:- use_module('../designators', [designator_solution/2]).
 :- use_module('../geometry', [geometric_property/2]).
 :- use_module('../devices', [device_switch_position/2]).
 :- use_module(entities, [entity_argument/2, place_argument/2, point_argument/2,
@@ -452,7 +453,7 @@ arm_of(H, Arm) :-
     ->  Arm = H
     ;   H == both
     ->  member(Arm, [left, right])
-    ;   designators:designator_solution(H, Arm0),
+    ;   designator_solution(H, Arm0),
         (   Arm0 == both
         ->  member(Arm, [left, right])
         ;   Arm = Arm0

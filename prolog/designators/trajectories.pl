@@ -10,6 +10,7 @@
 :- use_module('../semantic_map', [furniture_pose/2, container_region/4]).
 :- use_module('../beliefs', [object_pose/2, object_location/2, robot_base_pose/1,
                              must_be_object/1]).
+:- use_module('../designators', [designator_solution/2]).
 :- use_module('../geometry', [geometric_property/2]).
 :- use_module(entities, [entity_argument/2]).
 :- use_module(hands, [hand_solution/2, hands_needed/2]).
@@ -75,7 +76,7 @@ hands(Props, Object, Hands) :-
     ->  (   atom(H),
             memberchk(H, [left, right, both])
         ->  Hands0 = [H]
-        ;   findall(S, designators:designator_solution(H, S), Hands0)
+        ;   findall(S, designator_solution(H, S), Hands0)
         )
     ;   findall(S, hand_solution([hand_free, gripable_with(Object)], S), Hands0)
     ),

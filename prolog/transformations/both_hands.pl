@@ -3,6 +3,7 @@
 :- use_module('../ontology', [class_property/3]).
 :- use_module('../beliefs', [hand_free/1]).
 :- use_module(transport, [transport_step/2]).
+:- use_module('../transformations', [designator_for_rewrite/2]).
 
 /** <module> Both hands: two things carried in one trip, one in each hand
 
@@ -102,5 +103,5 @@ picked(Entity, Hand,
 
 maplist_ids([], []).
 maplist_ids([D|Ds], [I|Is]) :-
-    transformations:designator_for_rewrite(D, I),
+    designator_for_rewrite(D, I),
     maplist_ids(Ds, Is).
