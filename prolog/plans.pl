@@ -287,7 +287,8 @@ control_children(try_each(_, B), [B]).
 %!  plan_check is det.
 %
 %   Checks every plan clause: its slots are known, its control structures well formed,
-%   every achieved goal has a plan and every performed goal is a basic goal; and,
+%   every achieved goal has a plan, every performed goal is a basic goal and every
+%   heuristic it names is exported by the heuristics facade (check_heuristic/1); and,
 %   where the transformation rules are loaded, that each rewrites its examples to a
 %   well-formed plan (transformations:transformation_check/0).
 %
@@ -318,6 +319,9 @@ check_slots(Slots) :-
     ->  must_be(oneof([basic_goal, basic_manipulation, higher_level, activity]), Level)
     ;   existence_error(plan_slot, level)
     ),
+    slot(Slots, heuristics, Heuristics),
+    must_be(list, Heuristics),
+    maplist(check_heuristic, Heuristics),
     slot(Slots, prepare, Prepare),
     slot(Slots, cleanup, Cleanup),
     must_be(list, Prepare),
@@ -326,6 +330,10 @@ check_slots(Slots) :-
     maplist(check_goal, Cleanup),
     slot(Slots, subgoals, Body),
     check_node(Body),
+    forall(( sub_structure(for_each(Generator, _), Body)
+           ; sub_structure(try_each(Generator, _), Body)
+           ),
+           check_heuristic(Generator)),
     slot(Slots, recover, Kinds),
     must_be(list, Kinds),
     maplist(check_failure_kind, Kinds),
@@ -363,6 +371,37 @@ check_goal(Goal) :-
     ;   \+ \+ clause(plan(Goal, _), true)
     ->  true
     ;   existence_error(plan, Goal)
+    ).
+
+%   check_heuristic(+Goal): a goal a plan runs as a heuristic (in its heuristics slot,
+%   or as the generator of a for_each/2 or try_each/2) is exported by the heuristics
+%   facade, or is a built-in or library predicate (is/2, member/2); Module:Goal, a
+%   user's heuristic, is exported or defined by Module.
+check_heuristic(Goal) :-
+    var(Goal), !.
+check_heuristic(Module:Goal) :- !,
+    must_be(atom, Module),
+    must_be(callable, Goal),
+    functor(Goal, Name, Arity),
+    (   (   module_property(Module, exports(Exports)),
+            memberchk(Name/Arity, Exports)
+        ;   current_predicate(Module:Name/Arity)
+        )
+    ->  true
+    ;   existence_error(heuristic, Module:Name/Arity)
+    ).
+check_heuristic(Goal) :-
+    must_be(callable, Goal),
+    functor(Goal, Name, Arity),
+    (   module_property(heuristics, exports(Exports)),
+        memberchk(Name/Arity, Exports)
+    ->  true
+    ;   predicate_property(system:Goal, built_in)
+    ->  true
+    ;   predicate_property(heuristics:Goal, imported_from(Library)),
+        module_property(Library, class(library))
+    ->  true
+    ;   existence_error(heuristic, Name/Arity)
     ).
 
 check_failure_kind(Kind) :-
@@ -426,6 +465,8 @@ plan_problem(domain_error(recovery_for_declared_kind, K)) --> !,
     [ 'the recover slot declares ~q, but the recovery slot says nothing about it'-[K] ].
 plan_problem(domain_error(declared_kind_for_recovery, K)) --> !,
     [ 'a recovery for ~q, a kind the recover slot does not declare'-[K] ].
+plan_problem(existence_error(heuristic, H)) --> !,
+    [ 'the heuristic ~q is not exported by heuristics.pl (nor a built-in or library predicate)'-[H] ].
 plan_problem(existence_error(plan_slot, level)) --> !,
     [ 'the plan has no level slot (one of basic_goal, basic_manipulation, higher_level, activity)' ].
 plan_problem(Formal) -->

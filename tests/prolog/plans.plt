@@ -141,6 +141,25 @@ test(plan_clause_without_level_names_file_and_line,
        throws(error(plan_error(juggle, File:3, existence_error(plan_slot, level)), _)) ]) :-
     plan_check.
 
+test(plan_naming_a_missing_heuristic_names_file_and_line,
+     [ setup(load_plan_text("plans:plan(juggle(X), plan{level: basic_manipulation, inputs: [ball-X], heuristics: [ball_weight(X, _)], subgoals: seq([])}).", File)),
+       cleanup(unload_file(File)),
+       throws(error(plan_error(juggle(_), File:3, existence_error(heuristic, ball_weight/2)), _)) ]) :-
+    plan_check.
+
+% hand_position/2 exists in heuristics/core.pl, but plans may name only what the facade
+% exports.
+test(plan_naming_an_unexported_heuristic_names_file_and_line,
+     [ setup(load_plan_text("plans:plan(juggle(X), plan{level: basic_manipulation, inputs: [ball-X], subgoals: for_each(hand_position(X, _), seq([]))}).", File)),
+       cleanup(unload_file(File)),
+       throws(error(plan_error(juggle(_), File:3, existence_error(heuristic, hand_position/2)), _)) ]) :-
+    plan_check.
+
+test(plan_naming_a_library_or_module_qualified_heuristic_passes,
+     [ setup(load_plan_text("plans:plan(juggle(X), plan{level: basic_manipulation, inputs: [ball-X], heuristics: [member(X, [a]), Y is 1 + 1, lists:last([Y], _)], subgoals: seq([])}).", File)),
+       cleanup(unload_file(File)) ]) :-
+    plan_check.
+
 :- end_tests(plans).
 
 hierarchy_depth(Goal, Path, Depth) :-
