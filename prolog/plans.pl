@@ -5,7 +5,8 @@
             subgoal_of/2,             % ?GoalName, ?SubgoalName
             goal_holds/1,             % +Goal
             goal_level/2,             % ?GoalName, ?Level
-            plan_check/0              % all plan clauses are well formed
+            plan_check/0,             % all plan clauses are well formed
+            check_node/1              % +ControlStructure
           ]).
 :- reexport(robot_interface, [basic_goal/2]).
 :- use_module(library(error), [must_be/2, existence_error/2, domain_error/2, type_error/2]).
@@ -258,7 +259,8 @@ control_template(Node, Template) :-
 %!  plan_check is det.
 %
 %   Checks every plan clause: its slots are known, its control structures well formed,
-%   every achieved goal has a plan and every performed goal is a basic goal; and,
+%   every achieved goal has a plan, every performed goal is a basic goal and every
+%   heuristic it names is exported by the heuristics facade (check_heuristic/1); and,
 %   where the transformation rules are loaded, that each rewrites its examples to a
 %   well-formed plan (transformations:transformation_check/0).
 %
@@ -292,6 +294,9 @@ check_slots(Slots) :-
            )),
     get_dict(level, Slots, Level),
     must_be(oneof([basic_goal, basic_manipulation, higher_level, activity]), Level),
+    slot(Slots, heuristics, Heuristics),
+    must_be(list, Heuristics),
+    maplist(check_heuristic, Heuristics),
     slot(Slots, prepare, Prepare),
     slot(Slots, cleanup, Cleanup),
     must_be(list, Prepare),
@@ -300,6 +305,10 @@ check_slots(Slots) :-
     maplist(check_goal, Cleanup),
     slot(Slots, subgoals, Body),
     check_node(Body),
+    forall(( sub_structure(for_each(Generator, _), Body)
+           ; sub_structure(try_each(Generator, _), Body)
+           ),
+           check_heuristic(Generator)),
     slot(Slots, recover, Kinds),
     must_be(list, Kinds),
     maplist(check_failure_kind, Kinds),
@@ -339,8 +348,46 @@ check_goal(Goal) :-
     ;   existence_error(plan, Goal)
     ).
 
+%   check_heuristic(+Goal): a goal a plan runs as a heuristic (in its heuristics slot,
+%   or as the generator of a for_each/2 or try_each/2) is exported by the heuristics
+%   facade, or is a built-in or library predicate (is/2, member/2); Module:Goal, a
+%   user's heuristic, is exported or defined by Module.
+check_heuristic(Goal) :-
+    var(Goal), !.
+check_heuristic(Module:Goal) :- !,
+    must_be(atom, Module),
+    must_be(callable, Goal),
+    functor(Goal, Name, Arity),
+    (   (   module_property(Module, exports(Exports)),
+            memberchk(Name/Arity, Exports)
+        ;   current_predicate(Module:Name/Arity)
+        )
+    ->  true
+    ;   existence_error(heuristic, Module:Name/Arity)
+    ).
+check_heuristic(Goal) :-
+    must_be(callable, Goal),
+    functor(Goal, Name, Arity),
+    (   module_property(heuristics, exports(Exports)),
+        memberchk(Name/Arity, Exports)
+    ->  true
+    ;   predicate_property(system:Goal, built_in)
+    ->  true
+    ;   predicate_property(heuristics:Goal, imported_from(Library)),
+        module_property(Library, class(library))
+    ->  true
+    ;   existence_error(heuristic, Name/Arity)
+    ).
+
 check_failure_kind(Kind) :-
     (   failure_kind(Kind) -> true ; domain_error(failure_kind, Kind) ).
+
+%!  check_node(+ControlStructure) is det.
+%
+%   ControlStructure is a well-formed control structure: its achieved goals have plans,
+%   its performed goals are basic goals, its failure kinds are known.
+%
+%   @error domain_error(control_structure, Node) for a malformed part.
 
 check_node(Node) :-
     var(Node), !.
@@ -391,6 +438,8 @@ plan_problem(domain_error(recovery_for_declared_kind, K)) --> !,
     [ 'the recover slot declares ~q, but the recovery slot says nothing about it'-[K] ].
 plan_problem(domain_error(declared_kind_for_recovery, K)) --> !,
     [ 'a recovery for ~q, a kind the recover slot does not declare'-[K] ].
+plan_problem(existence_error(heuristic, H)) --> !,
+    [ 'the heuristic ~q is not exported by heuristics.pl (nor a built-in or library predicate)'-[H] ].
 plan_problem(existence_error(plan_slot, level)) --> !,
     [ 'the plan has no level slot (one of basic_goal, basic_manipulation, higher_level, activity)' ].
 plan_problem(Formal) -->

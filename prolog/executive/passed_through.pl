@@ -22,7 +22,7 @@
 :- use_module('../control_structures', [control_structure/3]).
 :- use_module('../beliefs', [robot_state_update/1, belief_frame/3, objects_unseen/1]).
 :- use_module('../geometry', [geometry_connect/1, geometry_disconnect/0]).
-:- use_module('../heuristics', []).
+:- use_module('../heuristics', [robot_parameter/2]).
 :- use_module('../transformations', [transformation_names/2]).
 :- use_module('../user_files', [user_file_load/1]).
 :- use_module('../failure_kinds', [failure_kind/1]).
@@ -78,7 +78,7 @@ executive_percepts(Percepts, Time, Expected) :- belief_frame(Percepts, Time, Exp
 executive_unseen(Objects) :- objects_unseen(Objects).
 executive_connect(Oracle) :- geometry_connect(Oracle).
 executive_disconnect :- geometry_disconnect.
-executive_percept_period(Seconds) :- heuristics:robot_parameter(percept_period, Seconds).
+executive_percept_period(Seconds) :- robot_parameter(percept_period, Seconds).
 executive_failure_kinds(Kinds) :- findall(K, failure_kind(K), Kinds).
 executive_basic_goals(Goals) :-
     findall(_{name: N, params: Ps, channel: C, figure8: F}, basic_goal(N, Ps, C, F, _), Goals).

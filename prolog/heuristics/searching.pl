@@ -13,11 +13,9 @@
 :- use_module('../articulations', [articulation_target/3, articulation_working_pose/3]).
 :- use_module('../beliefs', [robot_base_pose/1, object_location/2]).
 :- use_module('../ontology', [subclass_of/2]).
+:- use_module(core, [robot_parameter/2, hypot/3, working_side/4, world_point/3]).
 
 /** <module> Heuristics of searching: where to look, from where, and how to aim the camera
-
-The core helpers (robot_parameter/2, world_point/3, working_side/4, ...) are called
-in module heuristics, which imports this module.
 
     ?- searching_heuristics:view_pose(cupboard, Pose, Tilt).
 */
@@ -64,16 +62,16 @@ openable(Place) :-
 
 camera_angles_towards([X, Y, Z], Pan, Tilt) :-
     robot_base_pose([RX, RY, RYaw]),
-    heuristics:robot_parameter(camera_height, CH),
-    heuristics:robot_parameter(camera_behind_centre, CB),
-    heuristics:robot_parameter(camera_pan_limit, PanLimit),
-    heuristics:robot_parameter(camera_tilt_range, [TiltLow, TiltHigh]),
+    robot_parameter(camera_height, CH),
+    robot_parameter(camera_behind_centre, CB),
+    robot_parameter(camera_pan_limit, PanLimit),
+    robot_parameter(camera_tilt_range, [TiltLow, TiltHigh]),
     CX is RX - CB*cos(RYaw),
     CY is RY - CB*sin(RYaw),
     Bearing is atan2(Y - CY, X - CX),
     Pan0 is atan2(sin(Bearing - RYaw), cos(Bearing - RYaw)),
     Pan is max(-PanLimit, min(PanLimit, Pan0)),
-    heuristics:hypot(X - CX, Y - CY, D),
+    hypot(X - CX, Y - CY, D),
     Tilt0 is atan2(CH - Z, D),
     Tilt is max(TiltLow, min(TiltHigh, Tilt0)).
 
@@ -89,8 +87,8 @@ view_pose(Place, [X, Y, Yaw], Tilt) :-
     X is TX + cos(A)*Dist,
     Y is TY + sin(A)*Dist,
     Yaw is A + pi,
-    heuristics:robot_parameter(camera_height, CH),
-    heuristics:robot_parameter(camera_behind_centre, CB),
+    robot_parameter(camera_height, CH),
+    robot_parameter(camera_behind_centre, CB),
     Tilt is atan2(CH - TZ, Dist + CB).
 
 %!  view_pans(+Place, -Pans) is det.
@@ -105,12 +103,12 @@ view_pans(Place, Pans) :-
     HD is D/2, HW is W/2, ND is -HD, NW is -HW,
     findall(B,
             ( member(U-V, [HD-HW, HD-NW, ND-HW, ND-NW]),
-              heuristics:world_point(Place, [U, V], [CX, CY]),
+              world_point(Place, [U, V], [CX, CY]),
               B0 is atan2(CY - Y, CX - X) - Yaw,
               B is abs(atan2(sin(B0), cos(B0))) ),
             Bearings),
     max_list(Bearings, Half),
-    heuristics:robot_parameter(view_half_angle, View),
+    robot_parameter(view_half_angle, View),
     (   Half =< View
     ->  Pans = [0.0]
     ;   N is max(2, ceiling(Half / View)),
@@ -123,10 +121,10 @@ view_pans(Place, Pans) :-
 %   The base stands a view distance from the face it looks at, in direction A from the
 %   middle of the place: a table's half length or half width, as A points.
 view_distance(Place, A, Dist) :-
-    heuristics:robot_parameter(view_distance, D0),
+    robot_parameter(view_distance, D0),
     furniture_size(Place, [D, W|_]),
     (   furniture(Place, table)
-    ->  heuristics:robot_parameter(table_view_distance, DT),
+    ->  robot_parameter(table_view_distance, DT),
         furniture_pose(Place, [_, _, Yaw]),
         (   abs(cos(A - Yaw)) > 0.5 -> Half is D/2 ; Half is W/2 ),
         Dist is DT + Half
@@ -138,10 +136,10 @@ view_distance(Place, A, Dist) :-
 view_target(Place, [X, Y, Z]) :-
     furniture(Place, drawer), !,
     articulation_target(Place, open, Open),
-    heuristics:world_point(Place, [Open, 0.0], [X, Y]),
+    world_point(Place, [Open, 0.0], [X, Y]),
     (   container_region(Place, _, Z, _) -> true ; Z = 0.7 ).
 view_target(Place, [X, Y, Z]) :-
-    heuristics:world_point(Place, [0.0, 0.0], [X, Y]),
+    world_point(Place, [0.0, 0.0], [X, Y]),
     furniture_size(Place, [_, _, H|_]),
     (   aggregate_all(bag(B), container_region(Place, _, B, _), Bottoms),
         Bottoms = [_|_]
@@ -153,7 +151,7 @@ view_target(Place, [X, Y, Z]) :-
 view_direction(Place, [TX, TY], A) :-
     furniture(Place, table), !,
     (   robot_base_pose([RX, RY, _]) -> true ; RX = TX, RY is TY - 1.0 ),
-    heuristics:working_side(Place, [RX, RY], [NX, NY], _),
+    working_side(Place, [RX, RY], [NX, NY], _),
     A is atan2(NY, NX).
 view_direction(Place, _, Yaw) :-
     furniture_pose(Place, [_, _, Yaw]).
