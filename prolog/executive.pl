@@ -369,7 +369,6 @@ executive_believed(Text) :-
     catch(objects_believed(heuristics:Query), plan_failure(_, _), fail).
 
 believable(location_free(_, _)).
-believable(entity_match_within_reach(_)).
 believable(device_state(_, _)).
 believable(container_full(_)).
 believable(container_empty(_)).

@@ -21,19 +21,11 @@ plans:plan(entity_perceived(Entity0),
     plan{ level: higher_level,
           inputs: [entity-Entity0],
           heuristics: [designator_id(Entity0, Entity)],
-          % one the robot failed to reach where it is (a plate fallen askew on a
-          % shelf) is taken only once the places where such things are kept have been
-          % searched for another
-          subgoals: try_in_order([ seq([ wait_for(believed(entity_match_within_reach(Entity)),
-                                                  0.0, object_not_found),
-                                         perceive(Entity) ]),
+          subgoals: try_in_order([ perceive(Entity),
                                    try_each(search_place(Entity, Place),
                                             seq([ achieve(place_inspected(Place)),
-                                                  wait_for(believed(entity_match_within_reach(Entity)),
-                                                           0.0, object_not_found),
-                                                  perceive(Entity) ])),
-                                   perceive(Entity) ]),
-          description: "Find an object that matches the designator: check the reference it has, else search the places where such things are kept; one out of reach only when no other is found."
+                                                  perceive(Entity) ])) ]),
+          description: "Find an object that matches the designator: check the reference it has, else search the places where such things are kept."
         }).
 
 plans:plan(place_inspected(Place),
