@@ -257,34 +257,32 @@ pulled(Drawer, [X, Y, Z], [PX, PY, Z]) :-
 
 %!  drawer_push(+Drawer, -Hand, -Pose, -Start, -End, -Grasp) is det.
 %
-%   Push the drawer's front shut with the closed fingers of an empty hand, on the
-%   hand's side of the base (of two empty hands, the one nearer the front's middle),
-%   standing in front of the drawer where the floor is free (free_working_pose/3),
-%   clear of the front as it stands. A drawer pulled out further
-%   than the hand reaches from there is pushed as far as it reaches; it is seen not
-%   closed, and the next stroke starts nearer (entity_closed retries).
+%   Push the drawer's front shut with the closed fingers of an empty hand, beside its
+%   handle on the hand's side, standing in front of the drawer where the floor is free
+%   (free_working_pose/3), clear of the front as it stands. Where the base stands off
+%   the drawer's middle (a thing fallen in front of it), the hand for which the push
+%   lies outwards of its shoulder comes first: reaching across towards the body, an arm
+%   folds too tight to find a pose. A drawer pulled out further than the hand reaches
+%   from there is pushed as far as it reaches; it is seen not closed, and the next
+%   stroke starts nearer (entity_closed retries).
 %
 %   @throws plan_failure(hand_unavailable, Context) if neither hand is empty.
 
 drawer_push(Drawer, Hand, [BX, BY, Yaw], [SX, SY, Z], [EX, EY, Z], grasp(side, Yaw)) :-
-    furniture_size(Drawer, [D, W|_]),
+    furniture_size(Drawer, [D|_]),
     furniture_pose(Drawer, [_, _, FYaw]),
     articulation_opening(Drawer, Opening),
     drawer_front_height(Drawer, Z),
     Face is D/2 + 0.023,
     free_working_pose(Drawer, closed, [BX, BY, _]),
     furniture_local(Drawer, BX, BY, BU, BV),
-    (   findall(Off-(H-S0),
-                ( member(H-S0, [left-(BV - 0.22), right-(BV + 0.22)]),
-                  empty_hand(H),
-                  Off is abs(S0) ),
-                Hands),
-        keysort(Hands, [_-(Hand-Side0)|_])
+    (   BV < -0.01 -> Order = [right, left] ; Order = [left, right] ),
+    (   member(Hand, Order),
+        empty_hand(Hand)
     ->  true
     ;   throw_failure(hand_unavailable, _{part: Drawer})
     ),
-    Edge is W/2 - 0.04,
-    Side is max(-Edge, min(Edge, Side0)),
+    (   Hand == left -> Side = -0.22 ; Side = 0.22 ),
     robot_parameter(push_reach, Reach),
     SU is Face + Opening + 0.085,
     EU is max(Face + 0.02, BU - Reach),         % a drawer pulled far out: pushed part way

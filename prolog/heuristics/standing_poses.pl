@@ -42,11 +42,14 @@ beside them.  The carrying plan's choice of hand weighs the poses at both ends.
 %   The carrying plan's choice of hand, from both ends: the hand (or hands) that hold
 %   the entity already; else, among the hands that can grip the entity from a standing
 %   pose clear of open doors, the one whose standing poses for picking and for placing
-%   lie closest together, so that the robot drives least between them.
+%   lie closest together, so that the robot drives least between them. Where no spot
+%   of Location is free now, a hand that reaches the entity: the carrying plan takes it
+%   there, finds the spot taken, and clears it (entity_transported's recovery of
+%   location_occupied), which it could not do if choosing the hand failed.
 %
-%   @throws plan_failure(location_occupied, _) where no spot of Location is free,
-%   plan_failure(location_unreachable, _) where no hand reaches both ends,
-%   plan_failure(hand_unavailable, _) where no free hand can grip the entity.
+%   @throws plan_failure(location_unreachable, _) where no hand reaches both ends, or
+%   none reaches the entity, plan_failure(hand_unavailable, _) where no free hand can
+%   grip the entity.
 
 carry_hand(Entity, _Location, Hand) :-
     atom(Entity),
@@ -64,10 +67,14 @@ carry_hand(Entity, Location, Hand) :-
                 ( member(H, Hands),
                   hand_travel_cost(Entity, Location, H, Cost) ),
                 Costed),
-        (   Costed == []
-        ->  location_point(Location, Entity, _),  % no free spot left: location_occupied
-            throw_failure(location_unreachable, _{entity: Object, reason: "no hand can both pick and place it"})
-        ;   keysort(Costed, [_-Hand|_])
+        (   Costed \== []
+        ->  keysort(Costed, [_-Hand|_])
+        ;   catch(location_point(Location, Entity, _), plan_failure(location_occupied, _), fail)
+        ->  throw_failure(location_unreachable, _{entity: Object, reason: "no hand can both pick and place it"})
+        ;   member(Hand, Hands),
+            catch(reachable_grip_standing_pose(Entity, Hand, _, _), plan_failure(_, _), fail)
+        ->  true                                % no spot free now: the put-down finds it
+        ;   throw_failure(location_unreachable, _{entity: Object, reason: "no hand reaches it"})
         )
     ).
 

@@ -91,11 +91,28 @@ test(a_drawer_is_pulled_with_the_free_hand, [ cleanup(kb_reset), true(Hands == [
     heuristics:articulation_hand(drawer, H2),
     Hands = [H1, H2].
 
+% A fork fallen on the floor in front of the open drawer: the robot stands beside the
+% fork to push the drawer shut, and pushes beside the handle with the hand for which
+% the push lies outwards of its shoulder (not at the handle itself).
+test(a_drawer_is_pushed_from_beside_a_fallen_thing,
+     [ cleanup(kb_reset), true(Checks == [clear, beside_handle, outwards]) ]) :-
+    kb_reset,
+    belief_percepts([ _{type: drawer, pose: [2.0, 3.007, 0.72, 0.0], properties: _{opening: 0.3}, name: drawer},
+                      _{type: fork, pose: [2.2, 2.72, 0.01, 0.0], properties: _{status: clean}, name: none} ],
+                    1.0, _),
+    heuristics:drawer_push(drawer, Hand, [BX, BY, _], [SX, _, _], _, _),
+    (   navigation_heuristics:floor_free(BX, BY) -> C1 = clear ; C1 = on_the_fork ),
+    (   abs(SX - 2.0) >= 0.2 -> C2 = beside_handle ; C2 = at_handle ),
+    (   Hand == left -> Shoulder is BX - 0.22 ; Shoulder is BX + 0.22 ),
+    (   (Hand == left -> SX =< Shoulder + 0.01 ; SX >= Shoulder - 0.01) -> C3 = outwards ; C3 = across ),
+    Checks = [C1, C2, C3].
+
 % Alice's plate spot is littered and nowhere else at her seat is a plate's place: the
-% carrying plan fails with location_occupied (its recovery clears the spot), not with
-% location_unreachable, before it chooses a hand.
-test(a_littered_spot_fails_the_choice_of_hand_as_occupied,
-     [ cleanup(kb_reset), throws(plan_failure(location_occupied, _)) ]) :-
+% carrying plan still chooses a hand (one that reaches the plate), so that it runs and
+% its put-down finds the spot taken, which the carrying plan's recovery clears; failing
+% the choice of hand would fail the plan before its recovery could run.
+test(a_littered_spot_leaves_the_choice_of_hand_to_the_grip,
+     [ cleanup(kb_reset), true(Kind == location_occupied) ]) :-
     kb_reset,
     belief_percepts([ _{type: plate, pose: [4.3, 3.57, 0.52, 0.0], properties: _{colour: red, status: clean}, name: none},
                       _{type: cup, pose: [2.5, 0.91, 0.79, 0.0], properties: _{colour: yellow, status: dirty}, name: none} ],
@@ -104,7 +121,10 @@ test(a_littered_spot_fails_the_choice_of_hand_as_occupied,
     heuristics:designator_id(At, Location),
     designator_create(some(entity, [type(plate)]), Entity),
     designator_bind(Entity, Plate),
-    heuristics:carry_hand(Entity, Location, _).
+    heuristics:carry_hand(Entity, Location, Hand),
+    memberchk(Hand, [left, right]),
+    catch(( heuristics:put_down_place(Location, Entity, Hand, _, _), Kind = none ),
+          plan_failure(Kind, _), true).
 
 % A thing no longer believed (two percepts of one cup merged, the other name gone) that
 % a plan names: the plan fails with object_not_found, which the plans recover; it is
