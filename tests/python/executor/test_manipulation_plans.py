@@ -83,10 +83,13 @@ def test_the_pasta_is_poured_from_its_package_into_the_pot(kb, sim):
     goal = "content_transfilled(some(entity,[type(pasta_package)]),some(entity,[type(cooking_pot)]))"
     result = Executive(sim, kb, Trace()).run(goal, 1, time_limit=200)
     assert result.success, result.failure
-    pot, package = sim.object_named("cooking_pot"), sim.object_named("pasta_package")
+    pot = sim.object_named("cooking_pot")
     assert pot.content.get("pasta", 0.0) == pytest.approx(0.5, abs=0.01)
-    assert sum(package.content.values()) < 0.01 and sim.processes.spilled < 0.01
-    _, _, _, roll, pitch = pose(sim, "pasta_package")
+    # the kitchen keeps a spare package: one of the two is poured out, the other is full
+    emptied = [name for name in ("pasta_package", "pasta_package_2")
+               if sum(sim.object_named(name).content.values()) < 0.01]
+    assert len(emptied) == 1 and sim.processes.spilled < 0.01
+    _, _, _, roll, pitch = pose(sim, emptied[0])
     assert abs(roll) < 0.2 and abs(pitch) < 0.2   # set upright again in the hand
 
 
