@@ -24,6 +24,7 @@ ACCELERATION = 0.8
 ANGULAR_ACCELERATION = 2.0
 CHECK_EVERY = 6
 ESCAPE_DISTANCE = 0.3   # m a drive may push a loose thing it touched at its start
+SKIRT_HEIGHT = 0.03     # m: a loose thing on the floor lower than this the base's skirt pushes aside
 
 
 def _avoided(value: Any) -> tuple[tuple[float, float, float, float], ...]:
@@ -76,6 +77,8 @@ class BaseController:
 
         Anything but the floor, what the hands hold and the bodies in `ignore` counts: an
         arm sweeping into a cup stops the base as surely as one sweeping into a cupboard.
+        A flat loose thing on the floor (a fallen knife, a plate), lower than the base's
+        skirt, does not: the base pushes it aside as it drives.
         """
         robot = self.robot
         for c in p.getContactPoints(bodyA=robot.model.body, physicsClientId=robot.client):
@@ -83,8 +86,16 @@ class BaseController:
             if body in (robot.model.body, robot.floor) or body in robot.hands_held() or body in ignore \
                     or depth > -0.004:
                 continue
+            if link == -1 and self._under_skirt(body):
+                continue
             return body, link != -1
         return None, False
+
+    def _under_skirt(self, body: int) -> bool:
+        robot = self.robot
+        if body in robot.static_bodies or body in robot.obstacles:
+            return False
+        return p.getAABB(body, physicsClientId=robot.client)[1][2] < SKIRT_HEIGHT
 
     def loose_bodies_touched(self) -> frozenset[int]:
         """The loose things (not furniture, not obstacles) the robot touches now."""
