@@ -15,9 +15,11 @@ workers for the same cores.
 from __future__ import annotations
 
 import contextlib
+import ctypes
 import multiprocessing
 import os
 import signal
+import sys
 import threading
 import time
 from collections import deque
@@ -44,9 +46,21 @@ def _one_thread_each() -> Iterator[None]:
             os.environ.pop(name, None)
 
 
+PR_SET_PDEATHSIG = 1   # prctl(2): the signal a process gets when its parent dies
+
+
 def _exit_with_parent(parent: int) -> None:
-    """Exit this worker soon after its parent is gone (a killed batch leaves no
-    workers behind that go on simulating)."""
+    """Exit this worker when its parent is gone (a killed batch leaves no workers
+    behind that go on simulating): on Linux the kernel kills it with its parent
+    (prctl PR_SET_PDEATHSIG), which no long call holding the interpreter delays;
+    elsewhere a thread looks for the parent twice a second."""
+    if sys.platform.startswith("linux"):
+        libc = ctypes.CDLL(None, use_errno=True)
+        if libc.prctl(PR_SET_PDEATHSIG, signal.SIGKILL, 0, 0, 0) == 0:
+            if os.getppid() != parent:      # the parent died before the call
+                os._exit(1)
+            return
+
     def watch() -> None:
         while os.getppid() == parent:
             time.sleep(0.5)

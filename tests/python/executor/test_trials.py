@@ -123,6 +123,15 @@ def _children(pid: int) -> list[int]:
     return found
 
 
+def _running(pid: int) -> bool:
+    """The process is there and not a zombie (dead, waiting to be reaped)."""
+    try:
+        stat = (Path("/proc") / str(pid) / "stat").read_text()
+    except OSError:
+        return False
+    return stat.rsplit(")", 1)[1].split()[0] != "Z"
+
+
 def test_a_batch_killed_halfway_resumes_with_every_seed_once(tmp_path):
     out = tmp_path / "trials.jsonl"
     args = [sys.executable, "-m", "executor", "trials", GOAL, "--seeds", "0-2", "--jobs", "1",
@@ -141,8 +150,7 @@ def test_a_batch_killed_halfway_resumes_with_every_seed_once(tmp_path):
     assert proc.returncode == 0, proc.stderr
     assert sorted(by_seed(out)) == [0, 1, 2]
     assert len(out.read_text().splitlines()) == 3
-    assert not [pid for pid in workers if Path(f"/proc/{pid}").exists()
-                and "(Z)" not in (Path(f"/proc/{pid}") / "stat").read_text()]
+    assert not [pid for pid in workers if _running(pid)]
 
 
 def test_a_dead_worker_and_a_raising_trial_are_failed_trials(tmp_path):
