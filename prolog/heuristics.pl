@@ -55,22 +55,7 @@
               release_opening/2,          % +Entity, -Opening
               grip_opening/2              % +Entity, -Opening
             ]).
-:- reexport(heuristics/articulated,
-            [ door/1,                     % ?Part
-              drawer/1,                   % ?Part
-              articulation_hand/2,        % +Part, -Hand
-              closing_hand_free/1,        % +Part
-              expected_opening/3,         % +Part, +Expected, -Opening
-              perception_deadline/1,      % -Time
-              handle_grip/5,              % +Part, +Hand, -Approach, -Handle, -Grasp
-              handle_pregrasp_opening/2,  % +Part, -Opening
-              handle_retreat/3,           % +Part, +Point, -Retreat
-              articulation_path/4,        % +Part, +Target, -Via, -End
-              drawer_pull_pose/3,         % +Drawer, +Hand, -Pose
-              free_working_pose/3,        % +Part, +Target, -Pose
-              pulled/3,                   % +Drawer, +Point, -Pulled
-              drawer_push/6               % +Drawer, -Hand, -Pose, -Start, -End, -Grasp
-            ]).
+:- reexport(heuristics/articulated).        % all it exports: plans name each of them
 :- reexport(articulations,
             [ handle_position/3           % +Part, +Opening, -Position
             ]).
@@ -85,24 +70,7 @@
               cover_designators/5,        % +Person, +Type, -Strict, -Lenient, -Location
               cover_item_placed/2         % +Person, +Type
             ]).
-:- reexport(heuristics/cooking,
-            [ switch_hand/2,              % +Device, -Hand
-              switch_press/5,             % +Device, +Hand, -Pose, -Above, -Pressed
-              device_state/2,             % +Device, ?State
-              under_tap_location/2,       % +Container, -Location
-              fill_timeout/2,             % +Container, -Seconds
-              container_full/1,           % +Container
-              container_empty/1,          % +Container
-              content_boiling/1,          % +Container
-              content_cooked/1,           % +Container
-              stirring_tool/1,            % -Designator
-              stirring_circle/7,          % +Container, +Hand, -Pose, -Look, -Above, -Circle, -Asides
-              holding_hand/2,             % +Entity, -Hand
-              pouring_pose/6,             % +From, +To, +Hand, -Pose, -Above, -Turn
-              pouring_approach/3,         % +Pose, +Above, -Near
-              two_hand_pouring_pose/3,    % +From, +To, -Pose
-              two_hand_pouring_hands/7    % +From, +To, -Left, -Right, -Grasps, -Look, -Tilt
-            ]).
+:- reexport(heuristics/cooking).           % all it exports: plans name each of them
 :- reexport(heuristics/navigation,
             [ floor_obstacles/2           % +[X, Y], -Rectangles
             ]).
