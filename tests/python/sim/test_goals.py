@@ -162,6 +162,15 @@ def test_a_drive_pushes_away_from_a_cup_it_touches_at_its_start(sim):
     assert h.failure is not None and h.failure.kind == "navigation_blocked"
 
 
+def test_a_drive_pushes_a_flat_thing_on_the_floor_aside(sim):
+    assert run(sim, "base_navigate", {"x": 1.0, "y": 2.5, "yaw": 0.0}).status is GoalStatus.SUCCEEDED
+    sim.add_object("knife_fallen", "knife", (1.45, 2.5, 0.0), math.pi / 2)   # across the way
+    sim.step(60)
+    h = run(sim, "base_navigate", {"x": 1.9, "y": 2.5})
+    assert h.status is GoalStatus.SUCCEEDED, h.failure
+    assert math.dist(sim.robot.state().base[:2], (1.9, 2.5)) < 0.01
+
+
 def test_the_hand_holds_the_loose_thing_not_the_drawer_it_lies_in():
     drawer, fork = 7, 31
     assert held_pair({(drawer, 2), (fork, -1)}, furniture={drawer}) == (fork, -1)
