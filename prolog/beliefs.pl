@@ -47,7 +47,8 @@
             [ robot_state_update/1, robot_state/2, robot_base_pose/1, hand/1 ]).
 :- reexport(beliefs/objects,
             [ believed_object/1, believed_instance/2, must_be_object/1, object_type/2,
-              object_pose/2, object_seen_at/2, object_location/2, objects_at/2,
+              object_pose/2, object_seen_at/2, object_location/2, object_place/2,
+              objects_at/2,
               object_moved/1, object_moved_at/2, object_stale/1, object_unreached/1,
               object_out_of_reach/1, hand_holding/2,
               hand_free/1, belief_holding/2, belief_released/1, object_placed/3,

@@ -43,7 +43,7 @@
             [ grip_trajectory/6,          % +Entity, +Hand, -Entry, -Approach, -Grip, -Grasp
               two_hand_grip/6,            % +Entity, -LeftApproach, -RightApproach, -LeftGrip, -RightGrip, -Grasps
               lift_position/4,            % +Entity, +Hand, -Position, -Grasp
-              two_hand_lift/4,            % +Entity, -Up, -Lift, -Grasps
+              two_hand_lift/3,            % +Entity, -Path, -Grasps
               retract_points/5,           % +Entity, +Hand, -Out, -Carry, -Grasp
               withdraw_distance/3,        % +Hand, +Out, -Distance
               raised_point/3,             % +Hand, +Rise, -Point
@@ -51,7 +51,7 @@
               drop_site_view/3,           % +Hand, -Point, -Back
               drop_trajectory/6,          % +Entity, +Hand, +Point, -Approach, -Put, -Grasp
               two_hand_drop/7,            % +Entity, +Point, -LeftApproach, -RightApproach, -Left, -Right, -Grasps
-              retreat_position/4,         % +Hand, +Entity, -Position, -Grasp
+              retreat_positions/4,        % +Hand, +Entity, -Positions, -Grasp
               release_opening/2,          % +Entity, -Opening
               grip_opening/2              % +Entity, -Opening
             ]).

@@ -6,6 +6,7 @@
             object_pose/2,              % ?Object, -[X, Y, Z, Yaw]
             object_seen_at/2,           % ?Object, ?Time
             object_location/2,          % ?Object, ?Place
+            object_place/2,             % ?Object, ?Place
             objects_at/2,               % +Furniture, -Object
             object_moved/1,             % +Object
             object_moved_at/2,          % ?Object, ?Time
@@ -428,6 +429,15 @@ object_location(Object, Place) :-
     ->  Place = in_hand(Hand)
     ;   place_(Object, Place)
     ).
+
+%!  object_place(?Object, ?Place) is nondet.
+%
+%   Place is where Object stands, as object_location/2 says it, or, while a hand holds
+%   it, where it stood when it was taken (a pot lifted out of the sink must first rise
+%   over the sink's rim).
+
+object_place(Object, Place) :-
+    place_(Object, Place).
 
 %!  objects_at(+Furniture, -Object) is nondet.
 %

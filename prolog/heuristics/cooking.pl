@@ -237,12 +237,13 @@ pour_turn(Hand, Turn) :-
 %   Where to stand to pour into To from From, held in both hands: facing To as for a
 %   two-hand put-down, placed so that From, where the hands hold it now relative to
 %   the base, comes to pour_two_hand_short short of To's middle (the arms then hardly
-%   move before they tip it).
+%   move before they tip it); never nearer To than the standing pose for its middle
+%   (the base would touch the furniture): from there the arms reach forward.
 
-two_hand_pouring_pose(From, To, [SX, SY, Yaw]) :-
+two_hand_pouring_pose(From, To, [FX, FY, Yaw]) :-
     entity_object_now(To, Target),
     object_pose(Target, [X0, Y0|_]),
-    standing_pose_for_point([X0, Y0], both, [_, _, Yaw]),
+    standing_pose_for_point([X0, Y0], both, [PX, PY, Yaw]),
     entity_object_now(From, Held),
     object_pose(Held, [OX, OY|_]),
     robot_base_pose([BX, BY, BYaw]),
@@ -252,7 +253,10 @@ two_hand_pouring_pose(From, To, [SX, SY, Yaw]) :-
     CX is X0 - cos(Yaw)*Short,
     CY is Y0 - sin(Yaw)*Short,
     SX is CX - (cos(Yaw)*DX - sin(Yaw)*DY),
-    SY is CY - (sin(Yaw)*DX + cos(Yaw)*DY).
+    SY is CY - (sin(Yaw)*DX + cos(Yaw)*DY),
+    Nearer is max(0.0, (SX - PX)*cos(Yaw) + (SY - PY)*sin(Yaw)),
+    FX is SX - Nearer*cos(Yaw),
+    FY is SY - Nearer*sin(Yaw).
 
 %!  two_hand_pouring_hands(+From, +To, -Left, -Right, -Grasps, -Look, -Tilt) is det.
 %

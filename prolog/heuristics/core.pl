@@ -90,7 +90,7 @@ robot_parameter(drawer_rim_clearance, 0.08). % a held thing's bottom over a draw
 robot_parameter(two_hand_lift_height, 0.25). % a pot over what stands beside it
 robot_parameter(two_hand_carry_bottom, 1.05). % and its bottom over a colander on the worktop, m
 robot_parameter(two_hand_stand_off, 0.34).
-robot_parameter(two_hand_lift_pull, 0.08). % towards the robot, where straight up is out of reach, m
+robot_parameter(two_hand_lift_pull, 0.14). % level towards the robot, out from under a tap's spout, m
 robot_parameter(two_hand_retreat_height, 0.08). % up from the handles let go of, m
 robot_parameter(two_hand_lateral, -0.05).     % the base a little to the left of the middle
 robot_parameter(carry_speed, 0.5).           % m/s, with one hand or none

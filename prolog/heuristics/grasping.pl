@@ -4,7 +4,7 @@
             lift_position/4,            % +Entity, +Hand, -Position, -Grasp
             held_grasp/3,               % +Object, +Hand, -Grasp
             hands_shifted/5,            % +Object, +[X, Y], +DZ, -Left, -Right
-            two_hand_lift/4,            % +Entity, -Up, -Lift, -Grasps
+            two_hand_lift/3,            % +Entity, -Path, -Grasps
             retract_points/5,           % +Entity, +Hand, -Out, -Carry, -Grasp
             withdraw_distance/3,        % +Hand, +Out, -Distance
             raised_point/3,             % +Hand, +Rise, -Point
@@ -14,7 +14,7 @@
             drop_trajectory/6,          % +Entity, +Hand, +Point, -Approach, -Put, -Grasp
             drop_reachable_from/4,      % +Object, +Hand, +Point, +Pose
             two_hand_drop/7,            % +Entity, +Point, -LeftApproach, -RightApproach, -Left, -Right, -Grasps
-            retreat_position/4,         % +Hand, +Entity, -Position, -Grasp
+            retreat_positions/4,        % +Hand, +Entity, -Positions, -Grasp
             release_opening/2,          % +Entity, -Opening
             grip_opening/2              % +Entity, -Opening
           ]).
@@ -23,7 +23,8 @@
 :- use_module('../designators', [designator_solution/2]).
 :- use_module('../geometry', [geometric_property/2]).
 :- use_module('../designators/entities', [entity_radius/2]).
-:- use_module('../beliefs', [object_pose/2, object_location/2, robot_base_pose/1]).
+:- use_module('../beliefs', [object_pose/2, object_location/2, object_place/2,
+                              robot_base_pose/1]).
 :- use_module('../ontology', [object_property/3]).
 :- use_module('../semantic_map', [furniture/2, furniture_size/2, furniture_pose/2,
                                    container_region/4]).
@@ -238,20 +239,22 @@ lift_position(Entity, Hand, [X, Y, Z], Grasp) :-
     Z is Z0 + H,
     held_grasp(Object, Hand, Grasp).
 
-%!  two_hand_lift(+Entity, -Up, -Lift, -Grasps) is det.
+%!  two_hand_lift(+Entity, -Path, -Grasps) is det.
 %
-%   Lifting the entity with both hands, in two straight moves: Up (`Left-Right`)
-%   straight up until the entity's bottom clears the rim of the container it stands in
-%   (or by 5 cm in the open), then Lift, up by the lift height and at least so far that
-%   the bottom clears what stands on a worktop (a pot lifted out of the sink), and drawn
-%   towards the robot by `two_hand_lift_pull` (a pot at the back of the sink is at the
-%   edge of the arms' reach that high straight above itself), or straight up where
-%   only that keeps both arms within reach; up to 10 cm lower (never under that
-%   clearance) where the geometry oracle says an arm reaches no such point. Grasps are those the hands hold the entity with.
+%   Lifting the entity with both hands, in straight moves through Path, a list of
+%   `Left-Right` hand positions: straight up until the entity's bottom clears the rim of
+%   the container it stood in (or by 5 cm in the open); then level, drawn towards the
+%   robot by `two_hand_lift_pull`, out from under what may overhang the place it stood
+%   (the tap's spout over the back of the sink) and nearer the robot, where the arms
+%   hold a full pot high; then up by the lift height and at least so far that the bottom
+%   clears what stands on a worktop (a pot lifted out of the sink). Where the geometry
+%   oracle says an arm reaches no such point: up to 10 cm lower (never under that
+%   clearance), or straight up without the pull. Grasps are those the hands hold the
+%   entity with.
 %
 %   @throws plan_failure(hand_unavailable, Context) if a hand's position is unknown.
 
-two_hand_lift(Entity, [LX, LY, LZU]-[RX, RY, RZU], Lift, Grasps) :-
+two_hand_lift(Entity, Path, Grasps) :-
     entity_object(Entity, Object),
     held_grasp(Object, both, Grasps),
     hand_position(left, [LX, LY, LZ0]),
@@ -266,15 +269,22 @@ two_hand_lift(Entity, [LX, LY, LZU]-[RX, RY, RZU], Lift, Grasps) :-
     H1 is max(H0, Needed),
     rim_rise(Object, Base, Rise0),
     Rise is min(Rise0, H1),
-    LZU is LZ0 + Rise, RZU is RZ0 + Rise,
+    Start = [LX, LY, LZ0]-[RX, RY, RZ0],
     robot_base_pose([_, _, Yaw]),
+    lifted_pair(Start, Rise, 0.0, Yaw, Up),
     (   member(H, [H1, H1 - 0.05, H1 - 0.1]),
         H >= max(Rise, Needed),
         member(Pull, [MaxPull, 0.0]),
-        lifted_pair([LX, LY, LZ0]-[RX, RY, RZ0], H, Pull, Yaw, Lift0),
+        lifted_pair(Start, H, Pull, Yaw, Lift0),
         both_within_reach(Lift0)
     ->  Lift = Lift0
-    ;   lifted_pair([LX, LY, LZ0]-[RX, RY, RZ0], H1, MaxPull, Yaw, Lift)
+    ;   Pull = MaxPull,
+        lifted_pair(Start, H1, MaxPull, Yaw, Lift)
+    ),
+    (   Pull > 0.0
+    ->  lifted_pair(Start, Rise, Pull, Yaw, Drawn),
+        Path = [Up, Drawn, Lift]
+    ;   Path = [Up, Lift]
     ).
 
 lifted_pair([LX, LY, LZ0]-[RX, RY, RZ0], H, Pull, Yaw, [LX1, LY1, LZ]-[RX1, RY1, RZ]) :-
@@ -288,10 +298,10 @@ both_within_reach(L-R) :-
          Answer == false ).
 
 %   rim_rise(+Object, +Bottom, -Rise): how far the object must rise straight up before it
-%   may move sideways: its bottom 3 cm over the top of the container it stands in,
-%   5 cm at least.
+%   may move sideways: its bottom 3 cm over the top of the container it stood in when
+%   the hands took it, 5 cm at least.
 rim_rise(Object, Bottom, Rise) :-
-    (   object_location(Object, in(Container)),
+    (   object_place(Object, in(Container)),
         once(container_region(Container, _, _, Top))
     ->  Rise is max(0.05, Top + 0.03 - Bottom)
     ;   Rise = 0.05
@@ -498,23 +508,27 @@ hands_shifted(Object, [X, Y], DZ, [LX, LY, LZ], [RX, RY, RZ]) :-
     LX is LX0 - OX + X, LY is LY0 - OY + Y, LZ is LZ0 + DZ,
     RX is RX0 - OX + X, RY is RY0 - OY + Y, RZ is RZ0 + DZ.
 
-%!  retreat_position(+Hand, +Entity, -Position, -Grasp) is det.
+%!  retreat_positions(+Hand, +Entity, -Positions, -Grasp) is det.
 %
-%   Where the open hand withdraws to after letting go: back along the approach for a
-%   side grasp, up for a top grasp.
+%   Where the open hand may withdraw to after letting go, the first it reaches: back
+%   along the approach for a side grasp; for a top grasp up, or, where straight up
+%   leaves the arm's reach (a thing let go of at the back of a worktop), up by half as
+%   much and back towards the robot.
 %
 %   @throws plan_failure(hand_unavailable, Context) if the hand's position is unknown.
 
-retreat_position(Hand, Entity, Position, Grasp) :-
+retreat_positions(Hand, Entity, Positions, Grasp) :-
     entity_object(Entity, Object),
     hand_position(Hand, [X, Y, Z]),
     held_grasp(Object, Hand, Grasp),
     robot_parameter(handle_approach, A),
     (   grasp_parts(Grasp, side, Yaw), number(Yaw)
     ->  RX is X - A*cos(Yaw), RY is Y - A*sin(Yaw),
-        Position = [RX, RY, Z]
-    ;   RZ is Z + A,
-        Position = [X, Y, RZ]
+        Positions = [[RX, RY, Z]]
+    ;   robot_base_pose([_, _, Heading]),
+        RZ is Z + A,
+        BX is X - A*cos(Heading), BY is Y - A*sin(Heading), BZ is Z + A/2,
+        Positions = [[X, Y, RZ], [BX, BY, BZ]]
     ).
 
 %!  release_opening(+Entity, -Opening) is det.

@@ -152,11 +152,11 @@ plans:plan(entity_lifted(Entity, Hand),
 plans:plan(entity_lifted(Entity, both),
     plan{ level: basic_manipulation,
           inputs: [entity-Entity, hand-both],
-          heuristics: [two_hand_lift(Entity, UpLeft-UpRight, Left-Right, Grasps)],
+          heuristics: [two_hand_lift(Entity, Path, Grasps)],
           subgoals: monitor(not(touching(both)), entity_lost,
-                            seq([ achieve(hands_at_pose_straight(UpLeft, UpRight, Grasps)),
-                                  achieve(hands_at_pose_straight(Left, Right, Grasps)) ])),
-          description: "Lift the entity with both hands: straight up out of what it stands in, then up and towards the robot as far as the arms reach."
+                            for_each(member(Left-Right, Path),
+                                     achieve(hands_at_pose_straight(Left, Right, Grasps)))),
+          description: "Lift the entity with both hands: straight up out of what it stands in, level towards the robot (out from under a tap), then up, as far as the arms reach."
         }).
 
 % Each way of withdrawing is planned when it is tried, from where the hand is then.
@@ -234,14 +234,15 @@ plans:plan(entity_unhanded(Entity, Hand),
           heuristics: [ one_hand(Hand),
                         opening_velocity(Hand, V),
                         release_opening(Entity, Opening),
-                        retreat_position(Hand, Entity, Retreat, Grasp) ],
+                        retreat_positions(Hand, Entity, Retreats, Grasp) ],
           subgoals: seq([ achieve(hand_opened_to(Hand, Opening, V)),
                           tell(belief_released(Hand)),
-                          achieve(hand_at_pose_via(Hand, Retreat, Grasp, [])),
+                          try_each(member(Retreat, Retreats),
+                                   achieve(hand_at_pose_via(Hand, Retreat, Grasp, []))),
                           achieve(arm_at_idle_pose(Hand)) ]),
           recover: [grip_failure],
           recovery: [ recovery(grip_failure, 2, retry(seq([]))) ],
-          description: "Open the hand and withdraw it from the entity."
+          description: "Open the hand and withdraw it from the entity, the first way the arm reaches."
         }).
 
 plans:plan(entity_unhanded(Entity, both),

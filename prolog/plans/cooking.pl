@@ -102,8 +102,9 @@ plans:plan(content_poured(From, To),
                           achieve(camera_looking_at(Above)),
                           achieve(wrist_turned_by(Hand, roll, Turn)),
                           wait_for(believed(container_empty(From)), 10.0, location_unreachable),
-                          achieve(wrist_turned_by(Hand, roll, Back)) ]),
-          description: "Pour the content of a held container into another one: bring it up and over in straight lines (upright: a planned path may tip it), hold it beside the other's middle, watch it, tip it over until it is seen empty, set it upright."
+                          achieve(wrist_turned_by(Hand, roll, Back)),
+                          achieve(entity_retracted(From, Hand)) ]),
+          description: "Pour the content of a held container into another one: bring it up and over in straight lines (upright: a planned path may tip it), hold it beside the other's middle, watch it, tip it over until it is seen empty, set it upright, and draw it back beside the robot (a base that drives off with the arm over the other container sweeps it along)."
         }).
 
 plans:plan(content_poured(From, To),

@@ -147,6 +147,61 @@ test(plan_dict_of_a_plan, true(Op == with_failure_handling)) :-
     plan_dict(P, D),
     get_dict(op, D, Op).
 
+% A full pot at the back of the sink, under the tap's spout: both hands lift it straight
+% up until its bottom clears the sink's rim, draw it level towards the robot (out from
+% under the spout, which a rise from there would hit), and only then lift it higher.
+test(a_pot_is_drawn_out_from_under_the_tap_before_it_rises,
+     [ cleanup(kb_reset), true(Checks == [over_the_rim, level_towards_the_robot, then_up]) ]) :-
+    kb_reset,
+    robot_state_update(_{time: 1.0, base: [1.4, 3.04, 1.5708],
+                         hand_positions: _{left: [1.255, 3.75, 0.865], right: [1.545, 3.75, 0.865]}}),
+    belief_percepts([_{type: cooking_pot, pose: [1.4, 3.75, 0.82, 0.0], properties: _{status: clean}, name: none}],
+                    1.0, [Pot]),
+    designator_create(some(entity, [type(cooking_pot)]), Entity),
+    designator_bind(Entity, Pot),
+    belief_holding(both, Pot),
+    heuristics:two_hand_lift(Entity, [[UX, UY, UZ]-_, [DX, DY, DZ]-_, [LX, LY, LZ]-_], _),
+    (   UZ - 0.865 >= 0.9 + 0.03 - 0.75 - 1e-6, abs(UX - 1.255) < 1e-6, abs(UY - 3.75) < 1e-6
+    ->  C1 = over_the_rim ; C1 = not_over_the_rim ),
+    (   abs(DZ - UZ) < 1e-6, UY - DY >= 0.12, abs(DX - UX) < 1e-3
+    ->  C2 = level_towards_the_robot ; C2 = not_level ),
+    (   LZ > DZ + 0.05, abs(LY - DY) < 1e-6, abs(LX - DX) < 1e-6
+    ->  C3 = then_up ; C3 = not_up ),
+    Checks = [C1, C2, C3].
+
+% A spoon let go of from above: the hand withdraws straight up, or, where that is out of
+% reach, up by half as much and back towards the robot.
+test(a_hand_withdraws_up_or_back_towards_the_robot,
+     [ cleanup(kb_reset), true(Checks == [up, back_and_up]) ]) :-
+    kb_reset,
+    robot_state_update(_{time: 1.0, base: [2.0, 2.93, 1.5708],
+                         hand_positions: _{left: [1.8, 3.2, 0.95], right: [2.24, 3.68, 0.95]}}),
+    belief_percepts([_{type: wooden_spoon, pose: [2.24, 3.68, 0.91, 0.0], properties: _{status: clean}, name: none}],
+                    1.0, [Spoon]),
+    designator_create(some(entity, [type(wooden_spoon)]), Entity),
+    designator_bind(Entity, Spoon),
+    heuristics:retreat_positions(right, Entity, [[X1, Y1, Z1], [X2, Y2, Z2]], _),
+    (   abs(X1 - 2.24) + abs(Y1 - 3.68) < 1e-6, Z1 > 0.95 -> C1 = up ; C1 = not_up ),
+    (   Y2 < 3.68 - 0.05, Z2 > 0.95, Z2 < Z1 -> C2 = back_and_up ; C2 = not_back ),
+    Checks = [C1, C2].
+
+% A pot held close in front of the robot, to be poured into the colander on the worktop:
+% the robot does not stand nearer the colander than it stands to reach it (its base
+% would touch the worktop); the arms reach forward instead.
+test(a_two_hand_pour_stands_no_nearer_than_the_standing_pose, [ cleanup(kb_reset), true(Nearer =< 1.0e-9) ]) :-
+    kb_reset,
+    robot_state_update(_{time: 1.0, base: [2.7, 2.95, 1.5708],
+                         hand_positions: _{left: [2.555, 3.3, 1.29], right: [2.845, 3.3, 1.29]}}),
+    belief_percepts([ _{type: cooking_pot, pose: [2.7, 3.3, 1.25, 0.0], properties: _{status: clean}, name: none},
+                      _{type: colander, pose: [1.4, 3.68, 0.95, 0.0], properties: _{status: clean}, name: none} ],
+                    1.0, [Pot, Colander]),
+    designator_create(some(entity, [type(cooking_pot)]), From), designator_bind(From, Pot),
+    designator_create(some(entity, [type(colander)]), To), designator_bind(To, Colander),
+    belief_holding(both, Pot),
+    heuristics:two_hand_pouring_pose(From, To, [X, Y, _]),
+    standing_pose_heuristics:standing_pose_for_point([1.4, 3.68], both, [PX, PY, Yaw]),
+    Nearer is (X - PX)*cos(Yaw) + (Y - PY)*sin(Yaw).
+
 test(malformed_control_structure, throws(error(domain_error(control_structure, dance(x)), _))) :-
     plan_dict(seq([dance(x)]), _).
 
