@@ -1,6 +1,13 @@
 """Trials in parallel: the wall time of 8 short trials in one worker process against two,
 worker start-up included, and the peak resident memory of a worker.
 
+A short trial is the shortest whole activity step: a cup fetched from the cupboard and
+put on the table, without faults (about 70 s simulated, 5 s of wall time on one core),
+so that every trial does the same work and the figure measures the pool, not the luck
+of a seed. A worker's start-up (the interpreter, the knowledge base, the first scene)
+takes about 0.6 s; with trials of a fraction of a second (a single drive) that start-up
+would be most of what is measured.
+
 Targets (issue: evaluation at scale): ``worker_speedup_2_vs_1`` at least 1.8 on two
 cores; ``peak_rss_mb_per_worker`` at most 400 MB. Prints the figures and merges them
 into bench/results.json (other keys kept); asserts nothing.
@@ -22,7 +29,7 @@ from executor.pool import LocalPool  # noqa: E402
 from executor.runs import RunSettings  # noqa: E402
 from executor.trials import TrialConfig  # noqa: E402
 
-GOAL = "robot_at_pose([2.0, 2.0, 3.0])"
+GOAL = "entity_placed_at_location(some(entity, [type(cup)]), some(location, [on(table)]))"
 SEEDS = list(range(8))
 RESULTS = ROOT / "bench" / "results.json"
 
@@ -36,7 +43,7 @@ def batch_seconds(config: TrialConfig, jobs: int) -> tuple[float, int]:
 
 
 def main() -> int:
-    config = TrialConfig(GOAL, RunSettings(world=ROOT / "models" / "kitchen.json"))
+    config = TrialConfig(GOAL, RunSettings(world=ROOT / "models" / "kitchen.json", faults="none"))
     one, ok_one = batch_seconds(config, 1)
     two, ok_two = batch_seconds(config, 2)
     # the largest resident set of any process this one has waited for: the workers

@@ -19,6 +19,7 @@
             belief_released/1,          % +Hand
             association_distance/1,     % -Metres
             held_association_distance/1, % -Metres
+            held_near/2,                % +Object, +[X, Y, Z]
             object_candidate/4,         % +Type, +X, +Y, -Object
             object_new_name/2,          % +Type, -Object
             object_add/5,               % +Object, +Type, +[X, Y, Z, Yaw], +Time, +Props
@@ -33,7 +34,7 @@
 :- use_module(library(error), [must_be/2, domain_error/2, existence_error/2]).
 :- use_module(library(lists), [member/2]).
 :- use_module(library(apply), [maplist/2]).
-:- use_module('../ontology', [subclass_of/2]).
+:- use_module('../ontology', [subclass_of/2, object_property/3]).
 :- use_module('../semantic_map', [furniture/2, part_of_star/2, place_at/2,
                                    articulation/3]).
 :- use_module(robot, [robot_base_pose/1, hand_position/2, hand/1]).
@@ -86,6 +87,22 @@ association_distance(0.12).
 %   A percept this near the pose believed for a held object of its type is that object.
 
 held_association_distance(0.25).
+
+%!  held_near(+Object, +Point) is semidet.
+%
+%   Point is within the held association distance, plus half the diagonal of Object's
+%   size, of a hand that holds Object: where a held thing may be seen however it has
+%   turned in the hand (a pot tipped over with both wrists swings up around them, away
+%   from the pose believed for it).
+
+held_near(Object, [X, Y, Z]) :-
+    held_association_distance(Held),
+    (   object_property(Object, size, [SX, SY, SZ]) -> Half is sqrt(SX*SX + SY*SY + SZ*SZ)/2 ; Half = 0.1 ),
+    R is Held + Half,
+    holding_(Hand, Object, _),
+    hand_position(Hand, [HX, HY, HZ]),
+    (X - HX)**2 + (Y - HY)**2 + (Z - HZ)**2 =< R*R,
+    !.
 
 :- table ancestors/2 as incremental.
 ancestors(Type, Classes) :-

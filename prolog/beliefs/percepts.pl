@@ -7,7 +7,7 @@
 :- use_module('../ontology', [must_be_class/1]).
 :- use_module(janus_values, [janus_value/2]).
 :- use_module(clock, [advance_time/1]).
-:- use_module(objects, [association_distance/1, held_association_distance/1,
+:- use_module(objects, [association_distance/1, held_association_distance/1, held_near/2,
                         object_candidate/4, object_pose/2, hand_holding/2,
                         object_new_name/2, object_add/5, object_update/5,
                         objects_expected/2]).
@@ -127,8 +127,9 @@ percept_properties(Percept, Pairs) :-
 
 % The nearest believed object of Type within the association distance, not yet used
 % by this batch of percepts.  Held objects are candidates wherever they are, within
-% the held association distance of the pose believed for them: a held thing turns with
-% the wrist and shifts in the fingers, which the belief of its pose does not follow.
+% the held association distance of the pose believed for them or near a hand that
+% holds them (held_near/2): a held thing turns with the wrist and shifts in the
+% fingers, which the belief of its pose does not follow.
 associate(Type, [X, Y, Z, _], Used, Object) :-
     association_distance(Free),
     held_association_distance(Held),
@@ -137,7 +138,7 @@ associate(Type, [X, Y, Z, _], Used, Object) :-
               \+ memberchk(O, Used),
               object_pose(O, [OX, OY, OZ, _]),
               D is sqrt((OX-X)**2 + (OY-Y)**2 + (OZ-Z)**2),
-              (   hand_holding(_, O) -> D =< Held ; D =< Free )
+              (   hand_holding(_, O) -> ( D =< Held -> true ; held_near(O, [X, Y, Z]) ) ; D =< Free )
             ),
             Pairs),
     keysort(Pairs, [_-Object|_]).

@@ -169,6 +169,19 @@ test(held_object_seen_turned_in_the_hand, Os == [cup_1]) :-
     percept(cup, [X1, Y, Z1, 0.0], _{}, P),
     belief_percepts([P], 2.0, Os).
 
+% A pot held in both hands and tipped over with both wrists swings up around them: seen
+% 35 cm from the pose believed for it, but beside the hands, it is still the held pot
+% (its emptiness is seen on it, not on a new pot).
+test(pot_tipped_in_both_hands_is_the_held_pot, Os == [Pot]) :-
+    kb_reset,
+    robot_state_update(_{time: 1.0, base: [1.3, 3.04, 1.5708],
+                         hand_positions: _{left: [1.34, 3.6, 1.29], right: [1.63, 3.63, 1.29]}}),
+    percept(cooking_pot, [1.49, 3.61, 1.175, 0.0], _{status: clean}, P0),
+    belief_percepts([P0], 1.0, [Pot]),
+    belief_holding(both, Pot),
+    percept(cooking_pot, [1.55, 3.85, 1.48, 0.0], _{status: clean}, P),
+    belief_percepts([P], 2.0, Os).
+
 test(free_object_seen_as_far_off_is_another, Os == [cup_3]) :-
     cups(_),
     object_pose(cup_1, [X, Y, Z, _]),
