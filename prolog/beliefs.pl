@@ -16,6 +16,8 @@
             objects_unseen/1,           % +Objects
             object_stale/1,             % +Object
             object_unreached/1,         % +Object
+            object_unreached/2,         % +Object, +How
+            object_beyond_reach/1,      % ?Object
             object_out_of_reach/1,      % ?Object
             part_state/3,               % ?Part, ?Key, ?Value
             container_open/1,           % ?Container
@@ -50,6 +52,7 @@
               object_pose/2, object_seen_at/2, object_location/2, object_place/2,
               objects_at/2,
               object_moved/1, object_moved_at/2, object_stale/1, object_unreached/1,
+              object_unreached/2, object_beyond_reach/1,
               object_out_of_reach/1, hand_holding/2,
               hand_free/1, belief_holding/2, belief_released/1, object_placed/3,
               objects_expected/2, objects_unseen/1

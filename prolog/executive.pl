@@ -277,6 +277,7 @@ tellable(hands_checked).
 tellable(closing_done(_)).
 tellable(standing_pose_rejected(_)).
 tellable(entity_out_of_reach(_)).
+tellable(entity_beyond_reach(_)).
 
 :- dynamic taken_by_/2.        % Object, the designator whose plan picked it up
 
@@ -318,7 +319,13 @@ tell_fact(entity_released(Entity0)) :-      % every hand that holds it (both for
 tell_fact(entity_out_of_reach(Entity0)) :-
     designator_id(Entity0, Entity),
     (   designator_reference(Entity, Object)
-    ->  object_unreached(Object)
+    ->  object_unreached(Object, grip)
+    ;   true
+    ).
+tell_fact(entity_beyond_reach(Entity0)) :-
+    designator_id(Entity0, Entity),
+    (   designator_reference(Entity, Object)
+    ->  object_unreached(Object, reach)
     ;   true
     ).
 % A thing still in a hand moved with the hand: it is where it is believed, and stays the
@@ -369,6 +376,7 @@ executive_believed(Text) :-
     catch(objects_believed(heuristics:Query), plan_failure(_, _), fail).
 
 believable(location_free(_, _)).
+believable(entity_match_within_reach(_)).
 believable(device_state(_, _)).
 believable(container_full(_)).
 believable(container_empty(_)).

@@ -14,6 +14,7 @@
               arm_targets/6,              % +Left, +Right, +Grasps, +Planned, -LeftTarget, -RightTarget
               designator_id/2,            % +DesignatorOrId, -Id
               designator_has_reference/1, % +Entity
+              entity_match_within_reach/1, % +Entity
               entity_object/2,            % +Entity, -Object
               entity_in_hand/2,           % +Entity, ?Hand
               entity_container/2,         % +Entity, -Container

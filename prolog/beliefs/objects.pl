@@ -13,6 +13,8 @@
             object_stale/1,             % +Object
             object_out_of_reach/1,      % ?Object
             object_unreached/1,         % +Object
+            object_unreached/2,         % +Object, +How
+            object_beyond_reach/1,      % ?Object
             hand_holding/2,             % ?Hand, ?Object
             hand_free/1,                % ?Hand
             belief_holding/2,           % +Hand, +Object
@@ -65,7 +67,7 @@ looks at the neighbourhood of a percept only.  An object in a hand moves with it
     moved_/2,                       % Object, Time
     unseen_/2,                      % Object, Frames its place was seen empty in a row
     fallen_/1,                      % Object, once seen on the floor
-    unreached_/4,                   % Object, X, Y, Z where the hands failed to get it
+    unreached_/5,                   % Object, X, Y, Z where the hands failed to get it, how
     holding_/3.                     % Hand, Object, Grip
 
 :- multifile
@@ -504,11 +506,25 @@ object_stale(Object) :-
 %   @error existence_error(object, Object) if Object is not believed.
 
 object_unreached(Object) :-
-    must_be_object(Object),
-    belief_(Object, _, X, Y, Z, _, _),
-    retractall(unreached_(Object, _, _, _)),
-    assertz(unreached_(Object, X, Y, Z)).
+    object_unreached(Object, grip).
 :- det(object_unreached/1).
+
+%!  object_unreached(+Object, +How) is det.
+%
+%   As object_unreached/1, saying how the hands failed: `grip` (the fingers did not
+%   hold it: a wet gripper, a blocked finger) or `reach` (no trajectory, no standing
+%   pose reached it where it is believed; see object_beyond_reach/1).
+%
+%   @error existence_error(object, Object) if Object is not believed;
+%          domain_error(unreached_how, How) unless How is grip or reach.
+
+object_unreached(Object, How) :-
+    must_be_object(Object),
+    (   memberchk(How, [grip, reach]) -> true ; domain_error(unreached_how, How) ),
+    belief_(Object, _, X, Y, Z, _, _),
+    retractall(unreached_(Object, _, _, _, _)),
+    assertz(unreached_(Object, X, Y, Z, How)).
+:- det(object_unreached/2).
 
 %!  object_out_of_reach(?Object) is nondet.
 %
@@ -516,10 +532,19 @@ object_unreached(Object) :-
 %   out_of_reach_radius/1 of where it was then.
 
 object_out_of_reach(Object) :-
-    unreached_(Object, X0, Y0, Z0),
+    unreached_(Object, X0, Y0, Z0, _),
     belief_(Object, _, X, Y, Z, _, _),
     out_of_reach_radius(R),
     (X - X0)**2 + (Y - Y0)**2 + (Z - Z0)**2 =< R*R.
+
+%!  object_beyond_reach(?Object) is nondet.
+%
+%   Object is out of reach (object_out_of_reach/1) because no trajectory reached it
+%   where it is believed, not because the fingers failed to hold it.
+
+object_beyond_reach(Object) :-
+    unreached_(Object, _, _, _, reach),
+    object_out_of_reach(Object).
 
 %!  out_of_reach_radius(-Metres) is det.
 %
@@ -629,6 +654,6 @@ object_beliefs_reset :-
             [ belief_(_, _, _, _, _, _, _), belief_property_(_, _, _),
               class_member_(_, _), cell_(_, _), place_(_, _), at_member_(_, _),
               name_counter_(_, _), moved_(_, _), unseen_(_, _), fallen_(_),
-              unreached_(_, _, _, _), holding_(_, _, _)
+              unreached_(_, _, _, _, _), holding_(_, _, _)
             ]).
 :- det(object_beliefs_reset/0).

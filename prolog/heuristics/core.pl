@@ -16,6 +16,7 @@
             arm_targets/6,              % +Left, +Right, +Grasps, +Planned, -LeftTarget, -RightTarget
             designator_id/2,            % +DesignatorOrId, -Id
             designator_has_reference/1, % +Entity
+            entity_match_within_reach/1, % +Entity
             entity_object/2,            % +Entity, -Object
             entity_in_hand/2,           % +Entity, ?Hand
             held_with/2,                % +Object, -Hand
@@ -34,7 +35,7 @@
 :- use_module(library(lists), [member/2]).
 :- use_module('../designators', [designator_create/2, designator_reference/2, designator_solution/2]).
 :- use_module('../beliefs', [robot_base_pose/1, robot_state/2, hand_holding/2, object_location/2,
-                             part_state/3]).
+                             part_state/3, object_beyond_reach/1]).
 :- use_module('../semantic_map', [furniture/2, furniture_pose/2, furniture_size/2, door_of/2,
                                   part_of/2]).
 :- use_module('../articulations', [articulation_opening/2]).
@@ -257,6 +258,19 @@ designator_id(Description, Id) :-
 designator_has_reference(Entity0) :-
     designator_id(Entity0, Entity),
     designator_reference(Entity, _).
+
+%!  entity_match_within_reach(+Entity) is semidet.
+%
+%   The entity designator (a description or an id) matches a believed object that the
+%   robot has found no trajectory to where it is now (object_beyond_reach/1): the search
+%   for the entity looks further before it settles for one out of reach.
+
+entity_match_within_reach(Entity0) :-
+    designator_id(Entity0, Entity),
+    designator_solution(Entity, Object),
+    atom(Object),
+    \+ object_beyond_reach(Object),
+    !.
 
 %!  entity_object(+Entity, -Object) is det.
 %

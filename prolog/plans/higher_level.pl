@@ -21,11 +21,20 @@ plans:plan(entity_perceived(Entity0),
     plan{ level: higher_level,
           inputs: [entity-Entity0],
           heuristics: [designator_id(Entity0, Entity)],
-          subgoals: try_in_order([ perceive(Entity),
+          % one that no trajectory reached where it is (a plate fallen askew on a
+          % shelf) is taken only once the places where such things are kept have been
+          % searched for another; one the fingers failed to hold (a wet gripper) is
+          % taken again at once
+          subgoals: try_in_order([ seq([ wait_for(believed(entity_match_within_reach(Entity)),
+                                                  0.0, object_not_found),
+                                         perceive(Entity) ]),
                                    try_each(search_place(Entity, Place),
                                             seq([ achieve(place_inspected(Place)),
-                                                  perceive(Entity) ])) ]),
-          description: "Find an object that matches the designator: check the reference it has, else search the places where such things are kept."
+                                                  wait_for(believed(entity_match_within_reach(Entity)),
+                                                           0.0, object_not_found),
+                                                  perceive(Entity) ])),
+                                   perceive(Entity) ]),
+          description: "Find an object that matches the designator: check the reference it has, else search the places where such things are kept; one out of reach only when no other is found."
         }).
 
 plans:plan(place_inspected(Place),
@@ -92,7 +101,7 @@ plans:plan(entity_picked_up(Entity0, Requested),
                       % back, look again, and take another thing that fits the
                       % designator, if there is one, before this one again
                       recovery(location_unreachable, 2,
-                               retry(seq([ tell(entity_out_of_reach(Entity)),
+                               retry(seq([ tell(entity_beyond_reach(Entity)),
                                            tell(hands_checked), tell(entity_released(Entity)),
                                            achieve(empty_grippers_opened),
                                            tell(object_moved(Entity)), achieve(arms_idle),

@@ -96,6 +96,18 @@ test(out_of_reach_until_believed_elsewhere, all(C == [cup_2, cup_1])) :-
     \+ object_out_of_reach(cup_2),
     designator_solution(some(entity, [type(cup), status(clean)]), C).
 
+% The only pot, dropped by a wet gripper, is still a pot to look for where it is: the
+% search looks further only for a thing no trajectory reached (a plate askew on a shelf).
+test(a_thing_beyond_reach_sends_the_search_further, true(Answers == [grip-yes, reach-no])) :-
+    findall(How-Answer,
+            ( member(How, [grip, reach]),
+              kitchen,
+              object_unreached(cooking_pot_1, How),
+              designator_create(some(entity, [type(cooking_pot)]), Pot),
+              (   heuristics:entity_match_within_reach(Pot)
+              ->  Answer = yes ; Answer = no ) ),
+            Answers).
+
 test(last_seen_before_it_moved, all(C == [cup_1])) :-
     kitchen,
     object_moved(cup_1),
