@@ -17,6 +17,11 @@ EVAL_PERSONS ?= alice,bob
 EVAL_JOBS ?= $(shell nproc)
 EVAL_PASTA_SEED ?= 1
 EVAL_PASTA_FAULTS ?= none
+# EVAL_PASTA_TRIALS=0-19 adds boil_pasta trials; EVAL_TRANSFORM_PERSONS='alice,bob;alice'
+# the table set for each group with the default transformations and without
+EVAL_PASTA_TRIALS ?=
+EVAL_TRANSFORM_PERSONS ?=
+EVAL_TRANSFORM_SEEDS ?= 0-19
 # EVAL_RESUME=1 keeps the trials already in build/evaluation/ (chores trials --resume)
 EVAL_RESUME ?=
 
@@ -38,7 +43,8 @@ bench: setup
 evaluate: setup
 	@$(RUN_ENV) $(PY) scripts/evaluate.py --seeds '$(EVAL_SEEDS)' --persons '$(EVAL_PERSONS)' \
 		--jobs '$(EVAL_JOBS)' --pasta-seed '$(EVAL_PASTA_SEED)' --pasta-faults '$(EVAL_PASTA_FAULTS)' \
-		$(if $(EVAL_RESUME),--resume)
+		--pasta-trials '$(EVAL_PASTA_TRIALS)' --transform-persons '$(EVAL_TRANSFORM_PERSONS)' \
+		--transform-seeds '$(EVAL_TRANSFORM_SEEDS)' $(if $(EVAL_RESUME),--resume)
 
 repl: setup
 	@$(RUN_ENV) $(SWIPL) prolog/kb.pl

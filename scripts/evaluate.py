@@ -1,6 +1,8 @@
 """The paper's evaluation, reproduced (``make evaluate``): trials of set_the_table under the
 default faults, a traced boil_pasta, the subgoal hierarchy; writes docs/evaluation.md
-with our figures beside the paper's, and the pictures under docs/evaluation/.
+with our figures beside the paper's, and the pictures under docs/evaluation/. On request
+also trials of boil_pasta (``--pasta-trials``) and, for groups of persons, the same seeds
+with the default plan transformations and without (``--transform-persons``).
 
 The raw data (trials, traces) goes to build/evaluation/. Every step is a ``chores``
 command, printed as it runs and written into the document, so any figure can be made
@@ -67,6 +69,11 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--jobs", default=str(os.cpu_count() or 1))
     parser.add_argument("--pasta-seed", default="1")
     parser.add_argument("--pasta-faults", default="none")
+    parser.add_argument("--pasta-trials", default="", help="seeds of boil_pasta trials (none if empty)")
+    parser.add_argument("--transform-persons", default="",
+                        help="groups of persons, ';' between groups, ',' within one: each group's "
+                             "table set with the default transformations and without (none if empty)")
+    parser.add_argument("--transform-seeds", default="0-19")
     parser.add_argument("--resume", action="store_true", help="keep the trials of an earlier run")
     args = parser.parse_args(argv)
     persons = [p.strip() for p in args.persons.split(",") if p.strip()]
@@ -104,6 +111,35 @@ def main(argv: list[str] | None = None) -> int:
                                  "--plot", "docs/evaluation/boil_pasta_timeline.png")
     steps.append((line, seconds))
 
+    pasta_trials = None
+    if args.pasta_trials:
+        pasta_file = DATA / "boil_pasta_trials.jsonl"
+        if not args.resume:
+            pasta_file.unlink(missing_ok=True)
+        proc, seconds, line = chores("trials", "boil_pasta", "--seeds", args.pasta_trials, "--jobs", args.jobs,
+                                     "--out", str(pasta_file.relative_to(ROOT)), "--resume", "--json", ok=(0, 1))
+        steps.append((line, seconds))
+        pasta_trials = last_json(proc)
+
+    comparisons = []
+    for group in [g for g in args.transform_persons.split(";") if g.strip()]:
+        names = [p.strip() for p in group.split(",") if p.strip()]
+        group_goal = f"set_the_table([{', '.join(names)}])"
+        pair = {}
+        for rules in ("default", "none"):
+            out_file = DATA / f"transform_{'_'.join(names)}_{rules}.jsonl"
+            if not args.resume:
+                out_file.unlink(missing_ok=True)
+            if rules == "default" and names == persons:
+                reuse(records, args.transform_seeds, out_file)
+            proc, seconds, line = chores("trials", group_goal, "--seeds", args.transform_seeds,
+                                         "--transform", rules, "--jobs", args.jobs,
+                                         "--out", str(out_file.relative_to(ROOT)), "--resume", "--json",
+                                         ok=(0, 1))
+            steps.append((line, seconds))
+            pair[rules] = last_json(proc)
+        comparisons.append((group_goal, pair))
+
     proc, seconds, line = chores("plan", "set_the_table", "--tree", "--format", "svg",
                                  "--out", "docs/evaluation/set_the_table_hierarchy.svg")
     steps.append((line, seconds))
@@ -113,9 +149,24 @@ def main(argv: list[str] | None = None) -> int:
     levels = {name: build_hierarchy(kb, name).depth() for name in ("set_the_table", "boil_pasta")}
 
     DOC.write_text(document(args, goal, trials, shown, pasta, levels, steps,
-                            time.perf_counter() - started), encoding="utf-8")
+                            time.perf_counter() - started, pasta_trials, comparisons), encoding="utf-8")
     print(f"wrote {DOC.relative_to(ROOT)}")
     return 0
+
+
+def reuse(records: list[dict[str, Any]], seeds: str, out_file: Path) -> None:
+    """Start ``out_file`` with the trials of ``records`` whose seeds ``seeds`` names and
+    it lacks: the same goal, seed and settings give the same trial (a trial is
+    reproducible from its seed), so ``--resume`` then runs only the others."""
+    from executor.commands import parse_seeds
+    wanted = set(parse_seeds(seeds))
+    have = set()
+    if out_file.exists():
+        have = {json.loads(x)["seed"] for x in out_file.read_text().splitlines() if x.strip()}
+    with out_file.open("a", encoding="utf-8") as out:
+        for record in records:
+            if record["seed"] in wanted and record["seed"] not in have:
+                out.write(json.dumps(record, sort_keys=True) + "\n")
 
 
 def revision() -> str:
@@ -133,10 +184,14 @@ def revision() -> str:
 
 def document(args: argparse.Namespace, goal: str, trials: dict[str, Any], shown: dict[str, Any],
              pasta: dict[str, Any], levels: dict[str, int], steps: list[tuple[str, float]],
-             total: float) -> str:
+             total: float, pasta_trials: dict[str, Any] | None = None,
+             comparisons: list[tuple[str, dict[str, dict[str, Any]]]] = ()) -> str:
     low, high = trials["interval"]
     make = (f"make evaluate EVAL_SEEDS={args.seeds} EVAL_PERSONS={args.persons} EVAL_JOBS={args.jobs} "
             f"EVAL_PASTA_SEED={args.pasta_seed} EVAL_PASTA_FAULTS={args.pasta_faults}"
+            + (f" EVAL_PASTA_TRIALS={args.pasta_trials}" if args.pasta_trials else "")
+            + (f" EVAL_TRANSFORM_PERSONS='{args.transform_persons}' EVAL_TRANSFORM_SEEDS={args.transform_seeds}"
+               if args.transform_persons else "")
             + (" EVAL_RESUME=1" if args.resume else ""))
     kept = ([f"The trials were kept from an earlier run of the same `chores trials` command "
              f"(`--resume`), which ran only the seeds missing from "
@@ -214,6 +269,8 @@ def document(args: argparse.Namespace, goal: str, trials: dict[str, Any], shown:
         "",
         "![boil_pasta's execution trace](evaluation/boil_pasta_timeline.png)",
         "",
+        *pasta_trials_section(pasta_trials),
+        *transform_section(comparisons, args.transform_seeds),
         "## Figure 6: the subgoal hierarchy",
         "",
         "| | paper | chores |", "|---|---|---|",
@@ -227,6 +284,45 @@ def document(args: argparse.Namespace, goal: str, trials: dict[str, Any], shown:
         "",
     ]
     return "\n".join(out)
+
+
+def rate(summary: dict[str, Any]) -> str:
+    low, high = summary["interval"]
+    return (f"{summary['succeeded']}/{summary['trials']} = {summary['success_rate']:.0%} "
+            f"(95% CI {low:.0%}-{high:.0%})")
+
+
+def pasta_trials_section(summary: dict[str, Any] | None) -> list[str]:
+    if summary is None:
+        return []
+    ended = ", ".join(f"{kind} {c['ended']}" for kind, c in sorted(summary["kinds"].items()) if c["ended"])
+    return ["## Boiling pasta under the default faults", "",
+            f"`boil_pasta`, {summary['trials']} seeded trials under the default fault profile: "
+            f"{rate(summary)} succeeded (the ground truth checked: the cooked pasta in the "
+            f"colander, the hot plate off, no hand holding anything), mean "
+            f"{summary['mean_sim_time_s'] or 0:.0f} s simulated. Kinds that ended a trial: "
+            f"{ended or 'none'}.", ""]
+
+
+def transform_section(comparisons: list[tuple[str, dict[str, dict[str, Any]]]], seeds: str) -> list[str]:
+    if not comparisons:
+        return []
+    out = ["## Plan transformations: the same seeds with and without", "",
+           f"Each goal over seeds {seeds} under the default faults, once with the default "
+           "transformation rules (`--transform default`: both hands, container left open, "
+           "reordered items; `docs/transformations.md`) and once without (`--transform none`). "
+           "Trials of the first batch's goal and seeds are reused from it (a trial is "
+           "reproducible from its seed).", "",
+           "| goal | success, transformed | success, untransformed | mean simulated time, "
+           "transformed | untransformed | ratio |", "|---|---|---|---:|---:|---:|"]
+    for goal, pair in comparisons:
+        with_t, without = pair["default"], pair["none"]
+        a, b = with_t["mean_sim_time_s"] or 0.0, without["mean_sim_time_s"] or 0.0
+        ratio = f"{a / b:.2f}" if b else "-"
+        out.append(f"| `{goal}` | {rate(with_t)} | {rate(without)} | {a:.0f} s | {b:.0f} s | {ratio} |")
+    out += ["", "The mean simulated time is over all trials of a batch, failed ones included "
+            "(a failed trial ends early).", ""]
+    return out
 
 
 if __name__ == "__main__":
