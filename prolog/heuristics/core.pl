@@ -261,9 +261,10 @@ designator_has_reference(Entity0) :-
 
 %!  entity_match_within_reach(+Entity) is semidet.
 %
-%   The entity designator (a description or an id) matches a believed object that the
-%   robot has found no trajectory to where it is now (object_beyond_reach/1): the search
-%   for the entity looks further before it settles for one out of reach.
+%   The entity designator (a description or an id) matches a believed object that is
+%   not beyond reach (object_beyond_reach/1: no trajectory reached it where it is now):
+%   else the search for the entity looks further before it settles for one out of
+%   reach.
 
 entity_match_within_reach(Entity0) :-
     designator_id(Entity0, Entity),

@@ -15,6 +15,7 @@ from typing import Any, Protocol
 
 import pybullet as p
 
+from .contacts import contact_points
 from .goals import GoalError
 from .navigation import FOOTPRINT, FloorGrid, angle_diff
 from .robot_model import RobotModel
@@ -81,8 +82,8 @@ class BaseController:
         skirt, does not: the base pushes it aside as it drives.
         """
         robot = self.robot
-        for c in p.getContactPoints(bodyA=robot.model.body, physicsClientId=robot.client):
-            body, link, depth = c[2], c[3], c[8]
+        for c in contact_points(robot.client, robot.model.body):
+            body, link, depth = c.body_b, c.link_a, c.distance
             if body in (robot.model.body, robot.floor) or body in robot.hands_held() or body in ignore \
                     or depth > -0.004:
                 continue
@@ -100,9 +101,9 @@ class BaseController:
     def loose_bodies_touched(self) -> frozenset[int]:
         """The loose things (not furniture, not obstacles) the robot touches now."""
         robot = self.robot
-        return frozenset(c[2] for c in p.getContactPoints(bodyA=robot.model.body, physicsClientId=robot.client)
-                         if c[2] not in (robot.model.body, robot.floor) and c[2] not in robot.static_bodies
-                         and c[2] not in robot.obstacles)
+        return frozenset(c.body_b for c in contact_points(robot.client, robot.model.body)
+                         if c.body_b not in (robot.model.body, robot.floor) and c.body_b not in robot.static_bodies
+                         and c.body_b not in robot.obstacles)
 
 
 class BaseTurn(BaseController):

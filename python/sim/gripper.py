@@ -19,6 +19,7 @@ from dataclasses import dataclass, field
 
 import pybullet as p
 
+from .contacts import contact_points
 from .robot_model import ARMS, GRASP_OFFSET, RobotModel
 
 FINGER_FORCE = 25.0
@@ -62,16 +63,16 @@ class Hands:
             return (True, True)
         out = []
         for finger in self.robot.arms[hand].fingers:
-            contacts = p.getContactPoints(bodyA=self.robot.body, linkIndexA=finger, physicsClientId=self.client)
-            out.append(any(c[2] != self.robot.body for c in contacts))
+            contacts = contact_points(self.client, self.robot.body, link_a=finger)
+            out.append(any(c.body_b != self.robot.body for c in contacts))
         return (out[0], out[1])
 
     def touched(self, hand: str) -> list[set[tuple[int, int]]]:
         """The (body, link) pairs each finger touches."""
         out = []
         for finger in self.robot.arms[hand].fingers:
-            contacts = p.getContactPoints(bodyA=self.robot.body, linkIndexA=finger, physicsClientId=self.client)
-            out.append({(c[2], c[4]) for c in contacts if c[2] != self.robot.body})
+            contacts = contact_points(self.client, self.robot.body, link_a=finger)
+            out.append({(c.body_b, c.link_b) for c in contacts if c.body_b != self.robot.body})
         return out
 
     def touching_bodies(self, hand: str) -> set[int]:

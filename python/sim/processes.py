@@ -17,6 +17,7 @@ import math
 import numpy as np
 import pybullet as p
 
+from .contacts import contact_points
 from .objects import SimObject
 from .robot_model import RobotModel
 from .scene import Scene
@@ -71,8 +72,8 @@ class Processes:
         robot = self.robot
         fingers = {f for arm in robot.arms.values() for f in arm.fingers} | {arm.wrist for arm in robot.arms.values()}
         for name, device in self.scene.kitchen.devices.items():
-            contacts = p.getContactPoints(bodyA=robot.body, bodyB=device.switch, physicsClientId=self.client)
-            pressed = any(c[3] in fingers for c in contacts)
+            contacts = contact_points(self.client, robot.body, body_b=device.switch)
+            pressed = any(c.link_a in fingers for c in contacts)
             if pressed and not self._pressed[name]:
                 self.on[name] = not self.on[name]
             self._pressed[name] = pressed

@@ -50,8 +50,11 @@ class PoseNoise(NamedTuple):
 
 
 class ContactPoint(NamedTuple):
-    """The fields of a pybullet contact point the simulator reads."""
+    """The fields of a pybullet contact point the simulator reads (contacts.py makes
+    them from PyBullet's tuples): the link of body A in contact, body B and its link,
+    the distance (negative: penetration, m) and the normal force (N)."""
 
+    link_a: int
     body_b: int
     link_b: int
     distance: float
