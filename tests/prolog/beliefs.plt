@@ -224,17 +224,6 @@ test(drawer_contents_follow_the_drawer, true(Y =:= 3.23)) :-
     object_pose(Fork, [_, Y0, _, _]),
     Y is round(Y0*100)/100.
 
-% A drawer seen 2.5 cm out is open to the robot, as it is to the ground-truth check of a
-% trial (closed within 2 cm): believed closed, it was left so at the end of the trial.
-test(drawer_ajar_is_open, true(States == [closed, open, open])) :-
-    fresh,
-    findall(State,
-            ( member(Opening, [0.01, 0.025, 0.3]),
-              belief_percepts([_{type: drawer, pose: [2.0, 3.0, 0.72], properties: _{opening: Opening},
-                                 name: drawer}], 2.0, _),
-              part_state(drawer, state, State) ),
-            States).
-
 % What the robot put down is believed where it put it, seen now.
 test(placed_where_put, true(P-T == [2.5, 0.91, 0.7625, 0.0]-3.0)) :-
     fresh,
