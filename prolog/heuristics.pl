@@ -46,6 +46,7 @@
               lift_position/4,            % +Entity, +Hand, -Position, -Grasp
               two_hand_lift/3,            % +Entity, -Path, -Grasps
               retract_points/5,           % +Entity, +Hand, -Out, -Carry, -Grasp
+              carry_point/4,              % +Entity, +Hand, -Carry, -Grasp
               withdraw_distance/3,        % +Hand, +Out, -Distance
               raised_point/3,             % +Hand, +Rise, -Point
               two_hand_retreat/4,         % +Entity, -Left, -Right, -Grasps

@@ -4,7 +4,7 @@
           ]).
 :- use_module(library(error), [must_be/2, domain_error/2, type_error/2]).
 :- use_module(library(apply), [maplist/2, maplist/3, foldl/5, include/3]).
-:- use_module('../ontology', [must_be_class/1]).
+:- use_module('../ontology', [must_be_class/1, object_property/3]).
 :- use_module(janus_values, [janus_value/2]).
 :- use_module(clock, [advance_time/1]).
 :- use_module(objects, [association_distance/1, held_association_distance/1, held_near/2,
@@ -76,7 +76,7 @@ percept_object(Time, Percept, Object, Used, [Object|Used]) :-
         percept_key(Percept, pose, Pose0),
         percept_pose(Pose0, Pose),
         percept_properties(Percept, Props),
-        (   associate(Type, Pose, Used, Known)
+        (   associate(Type, Pose, Props, Used, Known)
         ->  Object = Known,
             object_update(Object, Type, Pose, Time, Props)
         ;   object_new_name(Type, Object),
@@ -126,11 +126,12 @@ percept_properties(Percept, Pairs) :-
     ).
 
 % The nearest believed object of Type within the association distance, not yet used
-% by this batch of percepts.  Held objects are candidates wherever they are, within
-% the held association distance of the pose believed for them or near a hand that
-% holds them (held_near/2): a held thing turns with the wrist and shifts in the
+% by this batch of percepts, and not believed to differ from the percept in a property
+% a thing keeps (identity_property/1).  Held objects are candidates wherever they are,
+% within the held association distance of the pose believed for them or near a hand
+% that holds them (held_near/2): a held thing turns with the wrist and shifts in the
 % fingers, which the belief of its pose does not follow.
-associate(Type, [X, Y, Z, _], Used, Object) :-
+associate(Type, [X, Y, Z, _], Props, Used, Object) :-
     association_distance(Free),
     held_association_distance(Held),
     findall(D-O,
@@ -138,8 +139,19 @@ associate(Type, [X, Y, Z, _], Used, Object) :-
               \+ memberchk(O, Used),
               object_pose(O, [OX, OY, OZ, _]),
               D is sqrt((OX-X)**2 + (OY-Y)**2 + (OZ-Z)**2),
-              (   hand_holding(_, O) -> ( D =< Held -> true ; held_near(O, [X, Y, Z]) ) ; D =< Free )
+              (   hand_holding(_, O) -> ( D =< Held -> true ; held_near(O, [X, Y, Z]) ) ; D =< Free ),
+              \+ differs_in_identity(O, Props)
             ),
             Pairs),
     keysort(Pairs, [_-Object|_]).
 
+%   identity_property(?Name): a property a thing keeps, whatever happens to it: a
+%   percept that differs from a believed object in one is of another thing (a red plate
+%   on the shelf seen beside the blue one the hand takes out past it).
+identity_property(colour).
+
+differs_in_identity(Object, Props) :-
+    identity_property(Name),
+    memberchk(Name-Seen, Props),
+    object_property(Object, Name, Believed),
+    Believed \== Seen.

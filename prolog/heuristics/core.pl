@@ -40,6 +40,7 @@
                                   part_of/2]).
 :- use_module('../articulations', [articulation_opening/2]).
 :- use_module(memory, [designator_memo/2, designator_memo_add/2]).
+:- use_module('../geometry', [geometric_property/2]).
 
 /** <module> The core the heuristics build on
 
@@ -171,12 +172,23 @@ carry_speed(_, V) :-
 
 %!  backed_off_pose(+Distance, -Pose) is det.
 %
-%   The pose Distance straight back from the robot's pose.
+%   The pose Distance straight back from the robot's pose, facing the same way; where
+%   the geometry oracle says the base does not fit there (it backs towards a door open
+%   beside it), the first that fits of the poses a little to either side of it.
 
 backed_off_pose(Distance, [X, Y, Yaw]) :-
     robot_base_pose([X0, Y0, Yaw]),
-    X is X0 - Distance*cos(Yaw),
-    Y is Y0 - Distance*sin(Yaw).
+    BX is X0 - Distance*cos(Yaw),
+    BY is Y0 - Distance*sin(Yaw),
+    (   member(Side, [0.0, 0.05, -0.05, 0.1, -0.1]),
+        X is BX - Side*sin(Yaw),
+        Y is BY + Side*cos(Yaw),
+        geometric_property(base_pose_free(X, Y), Free),
+        Free \== false
+    ->  true
+    ;   X = BX,
+        Y = BY
+    ).
 
 %!  hypot(+DX, +DY, -D) is det.
 %

@@ -6,6 +6,7 @@
             hands_shifted/5,            % +Object, +[X, Y], +DZ, -Left, -Right
             two_hand_lift/3,            % +Entity, -Path, -Grasps
             retract_points/5,           % +Entity, +Hand, -Out, -Carry, -Grasp
+            carry_point/4,              % +Entity, +Hand, -Carry, -Grasp
             withdraw_distance/3,        % +Hand, +Out, -Distance
             raised_point/3,             % +Hand, +Rise, -Point
             two_hand_retreat/4,         % +Entity, -Left, -Right, -Grasps
@@ -317,24 +318,49 @@ rim_rise(Object, Bottom, Rise) :-
 %
 %   @throws plan_failure(hand_unavailable, Context) if the hand's position is unknown.
 
-retract_points(Entity, Hand, Out, [CX, CY, CZ], Grasp) :-
+retract_points(Entity, Hand, Out, Carry, Grasp) :-
     entity_object(Entity, Object),
     held_grasp(Object, Hand, Grasp),
     hand_position(Hand, [X, Y, Z]),
     (   grasp_parts(Grasp, _, Yaw), number(Yaw) -> true ; robot_base_pose([_, _, Yaw]) ),
     depth_inside_furniture([X, Y], Depth),
-    grip_offset(Object, Ahead0, Left, _),
+    grip_offset(Object, Ahead0, _, _),
     Ahead is max(0.0, Ahead0),
     Back is Depth + Ahead + 0.13,
     OX is X - Back*cos(Yaw),
     OY is Y - Back*sin(Yaw),
     Out = [OX, OY, Z],
+    carry_point(Entity, Hand, Carry, Grasp).
+
+%!  carry_point(+Entity, +Hand, -Carry, -Grasp) is det.
+%
+%   The carry pose of retract_points/5 for the base where it stands now: taken again
+%   after the base has moved (backed off with the entity), since the one of the pose
+%   before lies as far ahead of the robot as the base went back.  Where the robot stands
+%   nearer the furniture than the carry pose reaches (a step nearer, for a thing at
+%   the back), the entity is held as far nearer the body as its front would be inside.
+%
+%   @throws plan_failure(hand_unavailable, Context) if the hand's position is unknown.
+
+carry_point(Entity, Hand, [CX, CY, CZ], Grasp) :-
+    entity_object(Entity, Object),
+    held_grasp(Object, Hand, Grasp),
+    grip_offset(Object, Ahead0, Left, _),
+    Ahead is max(0.0, Ahead0),
     robot_base_pose([BX, BY, BYaw]),
     (   Hand == left -> Side0 = 0.25 ; Side0 = -0.25 ),
     entity_radius(Object, Radius),
     Centre is min(0.3, 0.34 - Radius),
-    Forward is max(0.1, Centre - Ahead),
+    Forward0 is max(0.1, Centre - Ahead),
     Side is Side0 - Left,
+    Front is Forward0 + Ahead + Radius,
+    FX is BX + Front*cos(BYaw) - Side*sin(BYaw),
+    FY is BY + Front*sin(BYaw) + Side*cos(BYaw),
+    depth_inside_furniture([FX, FY], Depth),
+    (   Depth > 0.0
+    ->  Forward is max(0.05, Forward0 - Depth - 0.03)
+    ;   Forward = Forward0
+    ),
     CX is BX + Forward*cos(BYaw) - Side*sin(BYaw),
     CY is BY + Forward*sin(BYaw) + Side*cos(BYaw),
     CZ = 0.95.

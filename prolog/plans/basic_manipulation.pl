@@ -191,15 +191,26 @@ plans:plan(entity_withdrawn_planned(Entity, Hand),
 
 % The arm cannot draw the entity back so near the body (a plate from a low shelf, the
 % robot standing close): the base backs off with it as far as the hand had to come
-% back, and the arm takes it from there to the carry pose.
+% back, and the arm takes it from there to the carry pose of the pose backed off to.
 plans:plan(entity_withdrawn_by_base(Entity, Hand),
     plan{ level: basic_manipulation,
           inputs: [entity-Entity, hand-Hand],
-          heuristics: [ one_hand(Hand), retract_points(Entity, Hand, Out, Carry, Grasp),
+          heuristics: [ one_hand(Hand), retract_points(Entity, Hand, Out, _Carry, _Grasp),
                         withdraw_distance(Hand, Out, Distance) ],
           subgoals: seq([ achieve(robot_backed_off(Distance)),
-                          achieve(hand_at_pose(Hand, Carry, Grasp)) ]),
+                          achieve(entity_in_carry_pose(Entity, Hand)) ]),
           description: "Back the base off with the held entity, the arm held still, until the entity is out of the furniture, then take it to the carry pose on a planned path."
+        }).
+
+% Planned where the base stands when it is tried: a carry pose planned before the base
+% moved lies as far ahead of it as the base went back (and a hand held out that far
+% reaches into the furniture when the base comes near it again).
+plans:plan(entity_in_carry_pose(Entity, Hand),
+    plan{ level: basic_manipulation,
+          inputs: [entity-Entity, hand-Hand],
+          heuristics: [one_hand(Hand), carry_point(Entity, Hand, Carry, Grasp)],
+          subgoals: achieve(hand_at_pose(Hand, Carry, Grasp)),
+          description: "Take the held entity to the carry pose beside the robot where the base stands now, on a planned path."
         }).
 
 plans:plan(entity_retracted(_Entity, both),

@@ -53,11 +53,26 @@ test(two_percepts_never_one_object, Os == [cup_1, cup_3]) :-
     percept(cup, [4.32, 3.62, 0.95, 0.0], _{}, P2),
     belief_percepts([P1, P2], 2.0, Os).
 
-test(properties_updated, [nondet, true(C == green)]) :-
+test(properties_updated, [nondet, true(S == dirty)]) :-
+    cups(_),
+    percept(cup, [4.3, 3.60, 0.95, 0.0], _{colour: red, status: dirty}, P),
+    belief_percepts([P], 2.0, _),
+    object_property(cup_1, status, S).
+
+% A thing keeps its colour: a green cup where a red one is believed is another cup.
+test(other_colour_is_a_new_object, Os == [cup_3]) :-
     cups(_),
     percept(cup, [4.3, 3.60, 0.95, 0.0], _{colour: green}, P),
-    belief_percepts([P], 2.0, _),
-    object_property(cup_1, colour, C).
+    belief_percepts([P], 2.0, Os).
+
+% Nor is a held cup of one colour seen as a cup of another beside the hand.
+test(held_object_keeps_its_colour, Os == [cup_3]) :-
+    cups(_),
+    belief_holding(right, cup_1),
+    object_pose(cup_1, [X, Y, Z, _]),
+    X1 is X + 0.05,
+    percept(cup, [X1, Y, Z, 0.0], _{colour: green}, P),
+    belief_percepts([P], 2.0, Os).
 
 test(most_recent_first, Cups == [cup_1, cup_2]) :-
     cups(_),
