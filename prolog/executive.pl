@@ -34,7 +34,7 @@
 :- use_module(semantic_map, [semantic_map_file/1, semantic_map_load/1]).
 :- use_module(transformations, [plan_transformed/3, plan_transformed/4, transformation_names/2,
                                 transformations_select/1]).
-:- use_module(executive/tells, [tellable/1, tell_fact/1, tells_reset/0]).
+:- use_module(executive/tells, [tellable/1, tell_fact/1, taken_for_other/2, tells_reset/0]).
 
 /** <module> The executive's view of the knowledge base
 
@@ -285,8 +285,8 @@ believable(content_cooked(_)).
 %!  executive_perceive(+DesignatorText, -Object) is semidet.
 %
 %   Binds the designator to the best matching believed object that no hand holds (or,
-%   when the only match is in a hand, to that one), after the executive has fed the
-%   current percepts to the beliefs.
+%   when the only match is in a hand, to that one, unless the hand took it for another
+%   designator), after the executive has fed the current percepts to the beliefs.
 
 executive_perceive(Text, Object) :-
     goal_term(Text, Designator),
@@ -299,9 +299,10 @@ designator_next_free(Designator, Object) :-
     designator_solution(Designator, Object),
     \+ hand_holding(_, Object),
     !.
-designator_next_free(Designator, Object) :-   % the only match is in the robot's hand
-    designator_solution(Designator, Object),
+designator_next_free(Designator, Object) :-   % the only match is in the robot's hand,
+    designator_solution(Designator, Object),  % and not held for another designator
     hand_holding(_, Object),
+    \+ taken_for_other(Object, Designator),
     !.
 
 %!  executive_goal(+Name, +Options:dict, -GoalText) is det.

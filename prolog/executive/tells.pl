@@ -1,6 +1,7 @@
 :- module(executive_tells,
           [ tellable/1,                 % ?Fact
             tell_fact/1,                % +Fact
+            taken_for_other/2,          % +Object, +Designator
             tells_reset/0
           ]).
 :- use_module(library(lists), [member/2]).
@@ -129,6 +130,17 @@ taken_by(Object, Designator) :-
     taken_by_(Object, Taker),
     designator_current(Taker, Current0),
     Current0 == Current.
+
+%!  taken_for_other(+Object, +Designator) is semidet.
+%
+%   Object was picked up by the plan of a designator other than Designator (and the
+%   designators equated with it): a thing one hand holds for one cover is not the
+%   thing another designator of the same description is to fetch.
+
+taken_for_other(Object, Designator) :-
+    atom(Designator),
+    taken_by_(Object, _),
+    \+ taken_by(Object, Designator).
 
 %!  tells_reset is det.
 %
