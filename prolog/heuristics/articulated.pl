@@ -119,17 +119,16 @@ handle_grip(Part, _Hand, [AX, AY, HZ], [HX, HY, HZ], grasp(side, Yaw)) :-
 
 %!  handle_yaw(+Part, +Opening, -Yaw) is det.
 %
-%   The yaw of the hand that takes the handle: that of a grasp of the closed front for
-%   a door closed or opened a little; for a door opened near a right angle or wider,
-%   along the door's face, so that the hand closes across it, one finger between the
-%   bar and the door, and the face does not swing into the path of that finger (a door
-%   left at 84 degrees turned its face 6 degrees into it, and the finger stopped on
-%   the door, closing after closing).
+%   The yaw of the hand that takes the handle: that of a grasp of the closed front, up
+%   to a door opened at a right angle, where the hand comes along the door's face and
+%   closes across it, one finger between the bar and the door; for a door opened wider,
+%   turned on with the door by as much, so that the door's face does not swing into
+%   the path of that finger.
 
 handle_yaw(Part, Opening, Yaw) :-
     handle_normal(Part, 0.0, [NX, NY]),
     Yaw0 is atan2(-NY, -NX),
-    (   door(Part), Opening > 3*pi/8
+    (   door(Part), Opening > pi/2
     ->  handle_normal(Part, Opening, [MX, MY]),
         Turn0 is atan2(-MY, -MX) - Yaw0,
         Turn is atan2(sin(Turn0), cos(Turn0)),
