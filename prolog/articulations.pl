@@ -135,8 +135,10 @@ waypoint(Part, From, To, N, I, [X, Y, Z, Yaw]) :-
 %   Where to stand to move Part to Target: outside the swing of a door, on the side of
 %   its handle; in front of a drawer with room for it to slide out, or, to push it
 %   shut, in front of its middle.  To close a door believed open wider than the opening
-%   plan turns it (a sticky door pulled again), the pose moves with the handle, where
-%   it keeps clear of the door as it stands.
+%   plan turns it (a sticky door pulled again, a door swung on as the hand let go), the
+%   pose moves with the handle, where it keeps clear of the door as it stands: even a
+%   door 1 to 4 degrees wider put its handle at the edge of the arm's reach, and the
+%   fingers, stopping short, closed on the bar instead of around it.
 
 articulation_working_pose(Part, Target, [X, Y, Yaw]) :-
     door_geometry(Part, Container, Sign, HU, HV, R), !,
@@ -148,7 +150,7 @@ articulation_working_pose(Part, Target, [X, Y, Yaw]) :-
     door_open_angle(Usual),
     articulation_opening(Part, Opening),
     (   Target == closed,
-        Opening > Usual + 0.1,
+        Opening > Usual + 0.01,
         handle_position(Part, Usual, [UX, UY, _]),
         handle_position(Part, Opening, [OX, OY, _]),
         X1 is X0 + OX - UX,

@@ -120,19 +120,23 @@ handle_grip(Part, _Hand, [AX, AY, HZ], [HX, HY, HZ], grasp(side, Yaw)) :-
 %!  handle_yaw(+Part, +Opening, -Yaw) is det.
 %
 %   The yaw of the hand that takes the handle: that of a grasp of the closed front, up
-%   to a door opened at a right angle, where the hand comes along the door's face and
-%   closes across it, one finger between the bar and the door; for a door opened wider,
-%   turned on with the door by as much, so that the door's face does not swing into
-%   the path of that finger.
+%   to a door opened as far as the plans open it (articulation_target/3), where the hand
+%   comes nearly along the door's face and closes across it, one finger between the bar
+%   and the door; for a door opened wider, turned on with the door by as much, so that
+%   the hand meets the door as it does at the opening angle.  (Kept at the closed
+%   front's yaw up to a right angle, a door 1 to 4 degrees past its opening angle
+%   blocked the fingers in all 18 of 18 grips to close it, over 50 table settings.)
 
 handle_yaw(Part, Opening, Yaw) :-
     handle_normal(Part, 0.0, [NX, NY]),
     Yaw0 is atan2(-NY, -NX),
-    (   door(Part), Opening > pi/2
+    (   door(Part),
+        articulation_target(Part, open, Usual),
+        Opening > Usual + 0.005
     ->  handle_normal(Part, Opening, [MX, MY]),
         Turn0 is atan2(-MY, -MX) - Yaw0,
         Turn is atan2(sin(Turn0), cos(Turn0)),
-        Yaw is Yaw0 + sign(Turn)*(abs(Turn) - pi/2)
+        Yaw is Yaw0 + sign(Turn)*(abs(Turn) - Usual)
     ;   Yaw = Yaw0
     ).
 

@@ -467,20 +467,19 @@ test(plate_withdrawn_until_out_of_the_cupboard, true(Out-D == true-0.2)) :-
     D is round(1000*D0)/1000.0.
 
 % The hand takes a door's handle with the yaw of a grasp of the closed front, up to a
-% door opened at a right angle; opened wider, it comes along the door's face (its
-% approach at right angles to the face's normal), 12 cm before the handle.
-test(handle_taken_along_a_door_opened_wide, true(Same-Along-Before == true-true-true)) :-
+% door opened as far as the plans open it (1.4 rad); opened wider, it is turned on with
+% the door, so that it meets the door as at the opening angle, 12 cm before the handle.
+test(handle_turned_on_with_a_door_opened_wider, true(Same-Turned-Before == true-true-true)) :-
     kitchen,
     heuristics:handle_grip(cupboard_door, right, _, _, grasp(side, Yaw0)),
     belief_percepts([_{type: door, pose: [4.0, 3.5, 0.6, 0.0], properties: _{angle: 1.4},
                        name: cupboard_door}], 1.0, _),
     heuristics:handle_grip(cupboard_door, right, _, _, grasp(side, Yaw1)),
-    belief_percepts([_{type: door, pose: [4.0, 3.5, 0.6, 0.0], properties: _{angle: 1.8},
+    belief_percepts([_{type: door, pose: [4.0, 3.5, 0.6, 0.0], properties: _{angle: 1.5},
                        name: cupboard_door}], 2.0, _),
     heuristics:handle_grip(cupboard_door, right, [AX, AY, _], [HX, HY, _], grasp(side, Yaw2)),
-    articulations:handle_normal(cupboard_door, 1.8, [NX, NY]),
     (   abs(Yaw1 - Yaw0) < 1.0e-9 -> Same = true ; Same = Yaw1-Yaw0 ),
-    (   abs(cos(Yaw2)*NX + sin(Yaw2)*NY) < 1.0e-6 -> Along = true ; Along = Yaw2 ),
+    (   abs(abs(Yaw2 - Yaw0) - 0.1) < 1.0e-6 -> Turned = true ; Turned = Yaw2-Yaw0 ),
     (   abs(HX - AX - 0.12*cos(Yaw2)) < 1.0e-6, abs(HY - AY - 0.12*sin(Yaw2)) < 1.0e-6
     ->  Before = true ; Before = false ).
 
