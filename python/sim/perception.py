@@ -25,6 +25,7 @@ from .scene import Scene
 from .values import LinkPose, Percept, Pose, PoseNoise
 
 FOV_DEG = 60.0
+LONG_THING = 4.0   # a box this many times longer than it is high is also seen by its ends
 ASPECT = 4.0 / 3.0
 NEAR, FAR = 0.1, 6.0
 
@@ -124,10 +125,16 @@ class Camera:
         return results
 
     def _object_targets(self, obj: SimObject) -> list[tuple[np.ndarray, int, int | None]]:
+        """Points of the object the camera may see it by: along its height, and for a long
+        flat thing (a fork, a knife) near both ends of its length too, as a depth camera
+        sees a fork standing up behind a drawer's front by its handle."""
         pos, orn = p.getBasePositionAndOrientation(obj.body, physicsClientId=self.client)
         rot = np.array(p.getMatrixFromQuaternion(orn, physicsClientId=self.client)).reshape(3, 3)
         h = obj.type.height
-        return [(np.array(pos) + rot @ np.array([0.0, 0.0, h * f]), obj.body, None) for f in (0.1, 0.5, 0.92)]
+        local = [(0.0, 0.0, h * f) for f in (0.1, 0.5, 0.92)]
+        if obj.type.shape == "box" and obj.type.size[0] > LONG_THING * h:
+            local += [(u * obj.type.size[0], 0.0, h / 2) for u in (-0.4, 0.4)]
+        return [(np.array(pos) + rot @ np.array(point), obj.body, None) for point in local]
 
     def perceive(self) -> list[Percept]:
         """Percepts of the visible objects and named parts, in a stable order."""

@@ -180,3 +180,26 @@ def test_every_shape_of_the_worktop_is_built_and_a_closed_drawer_hides_its_forks
                 assert not [x for x in sim.perceive() if x.type in ("fork", "knife")], (x, y, tilt)
     finally:
         sim.close()
+
+
+def test_a_fork_standing_up_is_seen_by_its_end():
+    """A fork stood on end behind a low wall that hides its middle is seen by its upper
+    end (a fork caught standing up behind a drawer's front)."""
+    sim = Sim(seed=2)
+    try:
+        sim.robot.set_base(1.0, 2.2, 0.0, (0.0, 0.0, 0.0))
+        run(sim, "camera", {"pan": 0.0, "tilt": 0.75})
+        fork = sim.object_named("fork_1")
+        half = fork.type.size[0] / 2
+        upright = p.getQuaternionFromEuler((0.0, -math.pi / 2, 0.0))
+        p.resetBasePositionAndOrientation(fork.body, (2.2, 2.2, half), upright, physicsClientId=sim.client)
+        p.changeDynamics(fork.body, -1, mass=0.0, physicsClientId=sim.client)   # stays put
+        wall = sim.builder.build((2.16, 2.2, (half + 0.05) / 2), 0.0,
+                                 [box((0.02, 0.4, half + 0.05), (0.0, 0.0, 0.0))])
+        try:
+            forks = [x for x in sim.perceive() if x.type == "fork" and math.dist(x.pose[:2], (2.2, 2.2)) < 0.1]
+            assert len(forks) == 1
+        finally:
+            p.removeBody(wall, physicsClientId=sim.client)
+    finally:
+        sim.close()
