@@ -25,6 +25,7 @@ COVER_HALF_WIDTH = 0.35     # and how far to either side of the seat's middle
 UPRIGHT = 0.2               # roll and pitch below this, rad
 CLOSED_DOOR = 0.1           # a door nearer than this to closed, rad
 CLOSED_DRAWER = 0.02        # a drawer pushed in to within this, m
+ON_FLOOR = 0.05             # a thing whose body frame is lower than this lies on the floor, m
 
 
 @dataclass(frozen=True)
@@ -135,8 +136,8 @@ def person_args(text: str) -> list[str]:
 
 def check_table_set(sim: Any, args: str) -> list[str]:
     """Each person's plate, cup, fork and knife upright in the person's cover, in the
-    person's colour where a clean one of that colour exists; every door and drawer
-    closed; the hands empty."""
+    person's colour where a clean one of that colour is left (not fallen to the floor);
+    every door and drawer closed; the hands empty."""
     raw = sim.world.raw
     persons = {entry["name"]: entry for entry in raw.get("persons", [])}
     names = person_args(args)
@@ -146,7 +147,9 @@ def check_table_set(sim: Any, args: str) -> list[str]:
     tables = [f for f in sim.world.furniture if f.type == "table"]
     seats = {seat["name"]: (table, seat["side"]) for table in tables for seat in table.raw.get("seats", [])}
     world_things = things(sim)
-    clean_colours = {(o.type, o.colour) for o in sim.world.objects if o.status == "clean"}
+    # a thing that lies on the floor is no longer clean (the plans treat it as dirty)
+    clean = {o.name for o in sim.world.objects if o.status == "clean"}
+    clean_colours = {(t.type, t.colour) for t in world_things if t.name in clean and t.z > ON_FLOOR}
     for name in names:
         person = persons.get(name)
         if person is None or person.get("seat") not in seats:
