@@ -101,7 +101,6 @@ class _Worker:
         child.close()
         self.seed: int | None = None
         self.started = 0.0
-        self.asked = False          # told to stop
 
     def assign(self, seed: int) -> None:
         self.seed = seed
@@ -123,18 +122,12 @@ class _Worker:
         return crash_record(goal, int(self.seed), f"the worker process died ({how})",
                             time.perf_counter() - self.started)
 
-    def ask_to_stop(self) -> None:
-        """Tell the worker to exit after its current trial (stop() waits for it)."""
-        if self.process.is_alive() and not self.asked:
-            self.asked = True
+    def stop(self, graceful: bool) -> None:
+        if graceful and self.process.is_alive():
             try:
                 self.conn.send(None)
             except OSError:
                 pass
-
-    def stop(self, graceful: bool) -> None:
-        if graceful and self.process.is_alive():
-            self.ask_to_stop()
             self.process.join(STOP_TIMEOUT)
         if self.process.is_alive():
             self.process.terminate()
@@ -160,12 +153,8 @@ class LocalPool:
         return self
 
     def __exit__(self, exc_type: Any, *_: Any) -> None:
-        graceful = exc_type is None
-        if graceful:                # all told first, so that they wind down together
-            for worker in self._workers:
-                worker.ask_to_stop()
         for worker in self._workers:
-            worker.stop(graceful=graceful)
+            worker.stop(graceful=exc_type is None)
         self._workers.clear()
 
     def worker_pids(self) -> list[int]:
