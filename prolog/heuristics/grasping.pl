@@ -319,8 +319,8 @@ rim_rise(Object, Bottom, Rise) :-
 %   @throws plan_failure(hand_unavailable, Context) if the hand's position is unknown.
 
 retract_points(Entity, Hand, Out, Carry, Grasp) :-
+    carry_point(Entity, Hand, Carry, Grasp),
     entity_object(Entity, Object),
-    held_grasp(Object, Hand, Grasp),
     hand_position(Hand, [X, Y, Z]),
     (   grasp_parts(Grasp, _, Yaw), number(Yaw) -> true ; robot_base_pose([_, _, Yaw]) ),
     depth_inside_furniture([X, Y], Depth),
@@ -329,8 +329,7 @@ retract_points(Entity, Hand, Out, Carry, Grasp) :-
     Back is Depth + Ahead + 0.13,
     OX is X - Back*cos(Yaw),
     OY is Y - Back*sin(Yaw),
-    Out = [OX, OY, Z],
-    carry_point(Entity, Hand, Carry, Grasp).
+    Out = [OX, OY, Z].
 
 %!  carry_point(+Entity, +Hand, -Carry, -Grasp) is det.
 %
