@@ -442,7 +442,7 @@ object_seen_at(Object, Time) :-
 object_location(Object, Place) :-
     (   nonvar(Object)
     ->  must_be_object(Object)
-    ;   true
+    ;   believed_object(Object)    % each object in turn, not only the first one held
     ),
     (   holding_(Hand, Object, _)
     ->  Place = in_hand(Hand)

@@ -152,6 +152,15 @@ test(released_object_stays_on_table, Place == on(table)) :-
     hand_free(right),
     object_location(cup_1, Place).
 
+% Asked for every object at once, object_location/2 answers for each, not only for the
+% one a hand holds (the floor's obstacles were none while the robot held a spoon).
+test(locations_of_all_while_one_is_held, Places == [cup_1-in_hand(right), cup_2-in(cupboard)]) :-
+    cups(_),
+    robot_state_update(_{time: 1.0, base: [4.3, 3.0, 0.0]}),
+    belief_holding(right, cup_1),
+    findall(O-P, object_location(O, P), Places0),
+    msort(Places0, Places).
+
 % A plate gripped by its rim, 0.1 m ahead of the hand, is 0.1 m ahead of it still after
 % the robot turned a quarter: its offset turns with the robot, not kept in the room.
 test(held_by_the_rim_turns_with_the_robot) :-
