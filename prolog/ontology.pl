@@ -11,6 +11,7 @@
             must_be_class/1             % +Class
           ]).
 :- use_module(library(error), [must_be/2, domain_error/2]).
+:- use_module(object_models, [model_size/2, model_mass/2]).
 
 /** <module> Ontology: the kinds of things in the kitchen and what they afford
 
@@ -19,7 +20,8 @@ has/3 facts and inherited: a class takes the value of the nearest class above it
 included) that declares the key, so a subclass can override (a colander is cookware but
 cannot contain liquid).  Functional aspects are boolean keys (`contain_liquid`,
 `flat_surface`); structural ones are `size` ([X,Y,Z] bounding box, m), `colour`,
-`material`, `mass` (kg); manipulation ones are `hands` (one|both), `grasp` (pinch|wrap),
+`material`, `mass` (kg); the size and the mass of a type the simulator builds are read
+from its model (`models/objects.json`, object_models.pl), not written here; manipulation ones are `hands` (one|both), `grasp` (pinch|wrap),
 `grasp_approaches` (list of top|side, preferred first), `needs_tool` (a class or none);
 furniture has `articulation` (hinge|slide|none).
 
@@ -105,14 +107,14 @@ has(furniture, hands, none).
 has(device, hands, none).
 has(person, hands, none).
 
+% The size and the mass of each type the simulator builds come from its model
+% (models/objects.json, read by object_models.pl: stated/3); classes without one state
+% them here.
+
 % Dishes.
 has(dishes, material, ceramic).
-has(plate, size, [0.24, 0.24, 0.025]).
-has(plate, mass, 0.4).
 has(plate, grasp, pinch).
 has(plate, grasp_approaches, [top]).
-has(cup, size, [0.08, 0.08, 0.10]).
-has(cup, mass, 0.25).
 has(cup, contain_liquid, true).
 has(bowl, size, [0.15, 0.15, 0.07]).
 has(bowl, mass, 0.3).
@@ -128,28 +130,16 @@ has(glass, grasp_approaches, [side]).
 has(cutlery, material, steel).
 has(cutlery, grasp, pinch).
 has(cutlery, grasp_approaches, [top]).
-has(fork, size, [0.19, 0.025, 0.02]).
-has(fork, mass, 0.04).
-has(knife, size, [0.21, 0.02, 0.02]).
-has(knife, mass, 0.05).
-has(spoon, size, [0.18, 0.035, 0.02]).
-has(spoon, mass, 0.04).
 
 % Cookware.
-has(cooking_pot, size, [0.22, 0.22, 0.14]).
-has(cooking_pot, mass, 1.2).
 has(cooking_pot, material, steel).
 has(cooking_pot, contain_liquid, true).
 has(cooking_pot, hands, both).
 has(cooking_pot, grasp_approaches, [side]).
 has(cooking_pot, handles, [[0.0, 0.145, 0.045], [0.0, -0.145, 0.045]]).  % from its centre
-has(colander, size, [0.24, 0.24, 0.10]).
-has(colander, mass, 0.4).
 has(colander, material, plastic).
 has(colander, grasp_approaches, [top]).
 has(colander, grasp, pinch).                 % its rim, from above: too wide to wrap
-has(wooden_spoon, size, [0.30, 0.04, 0.02]).
-has(wooden_spoon, mass, 0.06).
 has(wooden_spoon, material, wood).
 has(wooden_spoon, grasp, pinch).
 has(wooden_spoon, grasp_approaches, [top]).
@@ -157,10 +147,6 @@ has(wooden_spoon, grasp_approaches, [top]).
 % Food.
 has(pasta, needs_tool, wooden_spoon).
 has(pasta, hands, none).
-has(pasta_package, size, [0.12, 0.06, 0.20]).
-has(pasta_package, mass, 0.5).
-has(obstacle, size, [0.40, 0.40, 0.60]).
-has(obstacle, mass, 8.0).
 has(obstacle, hands, both).
 has(pasta_package, material, cardboard).
 has(pasta_package, grasp_approaches, [side, top]).
@@ -207,11 +193,20 @@ class(Class) :-
 %   above it that declares Key.
 
 class_property(Class, Key, Value) :-
-    has(Class, Key, Value).
+    stated(Class, Key, Value).
 class_property(Class, Key, Value) :-
     is_a(Class, Super),
     class_property(Super, Key, Value),
-    \+ has(Class, Key, _).
+    \+ stated(Class, Key, _).
+
+%   stated(?Class, ?Key, ?Value): declared for Class itself, by a has/3 fact or, for
+%   the size and the mass of a type the simulator builds, by its model.
+stated(Class, Key, Value) :-
+    has(Class, Key, Value).
+stated(Class, size, Size) :-
+    model_size(Class, Size).
+stated(Class, mass, Mass) :-
+    model_mass(Class, Mass).
 
 %!  instance_of(?Individual, ?Class) is nondet.
 %
@@ -261,8 +256,8 @@ functional_aspect(flat_surface).
 
 property_key(Key) :-
     (   nonvar(Key)
-    ->  once(has(_, Key, _))
-    ;   distinct(Key, has(_, Key, _))
+    ->  once(stated(_, Key, _))
+    ;   distinct(Key, stated(_, Key, _))
     ).
 
 %!  status_value(?Status) is nondet.

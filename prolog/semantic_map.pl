@@ -25,6 +25,7 @@
           ]).
 :- use_module(semantic_map/world_file, [world_file_facts/3]).
 :- use_module(semantic_map/facts, [map_facts_replace/2]).
+:- use_module(object_models, [object_models_load/1]).
 :- reexport(semantic_map/facts,
             [ semantic_map_file/1, room_size/1, furniture/2, furniture_pose/2,
               furniture_size/2, part_of/2, part_of_star/2, articulation/3, hinge/2,
@@ -62,9 +63,10 @@ vectors by a yaw for them.
 
 %!  semantic_map_load(+File) is det.
 %
-%   Replace the semantic map with the one described by the world file File (JSON).
-%   A relative File is resolved against the project directory.  A file with an error
-%   leaves the map as it was.
+%   Replace the semantic map with the one described by the world file File (JSON),
+%   and the object models with the catalogue beside it (`objects.json`), if there is
+%   one (object_models_load/1).  A relative File is resolved against the project
+%   directory.  A file with an error leaves the map as it was.
 %
 %   @error existence_error(source_sink, File) if File does not exist.
 %   @error existence_error(key, Key) with context semantic_map_entry(File, Entry) if an
@@ -73,7 +75,13 @@ vectors by a yaw for them.
 
 semantic_map_load(File0) :-
     world_file_facts(File0, File, Facts),
-    map_facts_replace(File, Facts).
+    map_facts_replace(File, Facts),
+    file_directory_name(File, Dir),
+    directory_file_path(Dir, 'objects.json', Catalogue),
+    (   exists_file(Catalogue)       % the object catalogue beside it, as the simulator reads it
+    ->  object_models_load(Catalogue)
+    ;   true
+    ).
 :- det(semantic_map_load/1).
 
 :- initialization(semantic_map_load('models/kitchen.json')).

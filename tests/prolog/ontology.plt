@@ -105,4 +105,27 @@ remove_kinds :-
     retractall(ontology:has(saucepan, _, _)),
     kb_reset.
 
+% The size and mass of a type the simulator builds are its model's (models/objects.json):
+% a cup's open cylinder of radius 0.04 and height 0.1 is a box of 0.08 by 0.08 by 0.1; a
+% catalogue with a larger cup makes the class larger, without a line of Prolog changed.
+test(sizes_from_the_object_models, [nondet, true(S0-M0-S1 == [0.08, 0.08, 0.1]-0.25-[0.1, 0.1, 0.12])]) :-
+    class_property(cup, size, S0),
+    class_property(cup, mass, M0),
+    tmp_file_stream(text, File, Out),
+    format(Out, '{"types": {"cup": {"shape": "open_cylinder", "size": [0.05, 0.12, 0.005], "mass": 0.3}}}', []),
+    close(Out),
+    setup_call_cleanup(object_models:object_models_load(File),
+                       class_property(cup, size, S1),
+                       ( object_models:object_models_load('models/objects.json'), delete_file(File) )).
+
+% A catalogue entry without a mass is refused with the file and the type named, and the
+% models stay as they were.
+test(catalogue_entry_without_mass, [ error(existence_error(key, mass), object_model(_, cup)),
+                                     cleanup(delete_file(File)) ]) :-
+    tmp_file_stream(text, File, Out),
+    format(Out, '{"types": {"cup": {"shape": "box", "size": [0.1, 0.1, 0.1]}}}', []),
+    close(Out),
+    catch(object_models:object_models_load(File), E,
+          ( class_property(cup, size, [0.08, 0.08, 0.1]), throw(E) )).
+
 :- end_tests(ontology).
