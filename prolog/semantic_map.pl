@@ -23,9 +23,10 @@
             place_at/2,                 % +[X, Y, Z], -Place
             standing_pose/2             % +Target, -[X, Y, Yaw]
           ]).
-:- use_module(semantic_map/world_file, [world_file_facts/3]).
+:- use_module(semantic_map/world_file, [world_file_facts/3, world_robot_model/2]).
 :- use_module(semantic_map/facts, [map_facts_replace/2]).
 :- use_module(object_models, [object_models_load/1]).
+:- use_module(robot_model, [robot_model_load/1]).
 :- reexport(semantic_map/facts,
             [ semantic_map_file/1, room_size/1, furniture/2, furniture_pose/2,
               furniture_size/2, part_of/2, part_of_star/2, articulation/3, hinge/2,
@@ -64,8 +65,9 @@ vectors by a yaw for them.
 %!  semantic_map_load(+File) is det.
 %
 %   Replace the semantic map with the one described by the world file File (JSON),
-%   and the object models with the catalogue beside it (`objects.json`), if there is
-%   one (object_models_load/1).  A relative File is resolved against the project
+%   the object models with the catalogue beside it (`objects.json`), if there is one
+%   (object_models_load/1), and the robot's dimensions with the model it names
+%   (`robot.model`, robot_model_load/1).  A relative File is resolved against the project
 %   directory.  A file with an error leaves the map as it was.
 %
 %   @error existence_error(source_sink, File) if File does not exist.
@@ -80,6 +82,11 @@ semantic_map_load(File0) :-
     directory_file_path(Dir, 'objects.json', Catalogue),
     (   exists_file(Catalogue)       % the object catalogue beside it, as the simulator reads it
     ->  object_models_load(Catalogue)
+    ;   true
+    ),
+    (   world_robot_model(File, Robot),
+        exists_file(Robot)
+    ->  robot_model_load(Robot)
     ;   true
     ).
 :- det(semantic_map_load/1).

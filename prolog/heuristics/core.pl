@@ -41,6 +41,7 @@
 :- use_module('../articulations', [articulation_opening/2]).
 :- use_module(memory, [designator_memo/2, designator_memo_add/2]).
 :- use_module('../geometry', [geometric_property/2]).
+:- use_module('../robot_model', [robot_dimension/2]).
 
 /** <module> The core the heuristics build on
 
@@ -55,11 +56,13 @@ plans name directly (heuristics.pl reexports those).
 
 %!  robot_parameter(?Name, ?Value) is nondet.
 %
-%   Dimensions of the robot that the heuristics plan with (python/sim/b21_model.py).
+%   Dimensions of the robot that the heuristics plan with, and the settings of its
+%   plans. Those of its body that its model states (the base's radius, the shoulders',
+%   the camera's place and limits) are read from the model (robot_model.pl).
 
-robot_parameter(base_radius, 0.26).
+robot_parameter(base_radius, R) :- robot_dimension(base_radius, R).
 robot_parameter(floor_clearance, 0.32).      % base centre to a thing on the floor: the base planner's footprint, m
-robot_parameter(shoulder_lateral, 0.22).
+robot_parameter(shoulder_lateral, D) :- robot_dimension(shoulder_lateral, D).
 robot_parameter(stand_off, 0.43).            % base centre to a furniture front, m
 robot_parameter(table_stand_off, 0.33).      % base centre to a table edge, m
 robot_parameter(nearer_step, 0.1).           % how much nearer to stand for a grip out of reach, m
@@ -79,10 +82,10 @@ robot_parameter(pour_two_hand_short, 0.09).   % a two-hand pour: the middle held
 robot_parameter(pour_two_hand_tilt, -1.95).   % both wrists pitched forward by this, rad
 robot_parameter(stir_aside, 0.25).            % the stirring hand drawn aside to let the camera look in, m
 robot_parameter(stir_aside_back, 0.2).        % ... and drawn back towards the robot (the arm's reach), m
-robot_parameter(camera_height, 1.45).
-robot_parameter(camera_behind_centre, 0.12).
-robot_parameter(camera_pan_limit, 2.5).            % rad either way (python/sim/README.md)
-robot_parameter(camera_tilt_range, [-0.4, 1.2]).  % rad, positive looks down
+robot_parameter(camera_height, H) :- robot_dimension(camera_height, H).
+robot_parameter(camera_behind_centre, D) :- robot_dimension(camera_behind_centre, D).
+robot_parameter(camera_pan_limit, L) :- robot_dimension(camera_pan_limit, L).  % rad either way
+robot_parameter(camera_tilt_range, R) :- robot_dimension(camera_tilt_range, R).  % rad, positive looks down
 robot_parameter(camera_clear_view_tilt, 1.0).  % rad: the floor nearer than this is hidden by the base
 robot_parameter(finger_velocity, 0.05).      % m/s
 robot_parameter(lift_height, 0.12).

@@ -1,5 +1,6 @@
 :- module(world_file,
-          [ world_file_facts/3          % +File, -Path, -Facts
+          [ world_file_facts/3,         % +File, -Path, -Facts
+            world_robot_model/2         % +Path, -ModelPath
           ]).
 :- use_module(library(error), [must_be/2, existence_error/2]).
 :- use_module(library(http/json), [json_read_dict/3]).
@@ -48,6 +49,24 @@ world_file_facts(File0, File, Facts) :-
     must_be_entry(File, world, dict, World),
     phrase(world_facts(File, World), Facts).
 :- det(world_file_facts/3).
+
+%!  world_robot_model(+Path, -ModelPath) is semidet.
+%
+%   ModelPath is the absolute name of the robot model (URDF) that the world file at
+%   Path names (`robot.model`, relative to the world file's directory); fails where it
+%   names none.
+
+world_robot_model(Path, ModelPath) :-
+    setup_call_cleanup(open(Path, read, In, [encoding(utf8)]),
+                       json_read_dict(In, World, [value_string_as(atom)]),
+                       close(In)),
+    is_dict(World),
+    get_dict(robot, World, Robot),
+    is_dict(Robot),
+    get_dict(model, Robot, Model),
+    atom(Model),
+    file_directory_name(Path, Dir),
+    directory_file_path(Dir, Model, ModelPath).
 
 % Relative names are relative to the project directory, two above this file.
 resolve_file(File0, File) :-

@@ -115,4 +115,22 @@ bad_world(Text, File) :-
     write(Out, Text),
     close(Out).
 
+% The robot's dimensions the heuristics plan with are read from its URDF, the file the
+% simulator builds it from: the base's collision cylinder, the shoulders' and the
+% camera's joints.
+test(robot_dimensions_from_its_model, true(Ds == [0.26, 0.22, 1.45, 0.12, 2.5, [-0.4, 1.2]])) :-
+    findall(D, ( member(N, [base_radius, shoulder_lateral, camera_height, camera_behind_centre,
+                            camera_pan_limit, camera_tilt_range]),
+                 heuristics_core:robot_parameter(N, D) ), Ds).
+
+% A model without the camera's pan joint is refused with the file and what it lacks, and
+% the dimensions stay as they were.
+test(robot_model_without_a_camera, [ error(existence_error(urdf_element, camera_pan/origin), robot_model(_)),
+                                     cleanup(delete_file(File)) ]) :-
+    tmp_file_stream(text, File, Out),
+    format(Out, '<robot name="r"><link name="base_link"><collision><geometry><cylinder radius="0.3" length="0.5"/></geometry></collision></link><joint name="left_shoulder_pan" type="revolute"><origin xyz="0 0.2 1"/></joint></robot>', []),
+    close(Out),
+    catch(robot_model:robot_model_load(File), E,
+          ( heuristics_core:robot_parameter(base_radius, 0.26), throw(E) )).
+
 :- end_tests(semantic_map).
