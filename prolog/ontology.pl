@@ -20,10 +20,11 @@ has/3 facts and inherited: a class takes the value of the nearest class above it
 included) that declares the key, so a subclass can override (a colander is cookware but
 cannot contain liquid).  Functional aspects are boolean keys (`contain_liquid`,
 `flat_surface`); structural ones are `size` ([X,Y,Z] bounding box, m), `colour`,
-`material`, `mass` (kg); the size and the mass of a type the simulator builds are read
-from its model (`models/objects.json`, object_models.pl), not written here; manipulation ones are `hands` (one|both), `grasp` (pinch|wrap),
+`material`, `mass` (kg); manipulation ones are `hands` (one|both), `grasp` (pinch|wrap),
 `grasp_approaches` (list of top|side, preferred first), `needs_tool` (a class or none);
-furniture has `articulation` (hinge|slide|none).
+furniture has `articulation` (hinge|slide|none).  The size and the mass of a type the
+simulator builds are read from its model (`models/objects.json`, object_models.pl),
+not written here.
 
 A new kind of thing is a few clauses, nothing else:
 
