@@ -29,7 +29,6 @@ import xml.etree.ElementTree as ET
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
 
 import fcl
 import numpy as np
@@ -73,10 +72,31 @@ def compose(outer: LinkPose, inner: LinkPose) -> LinkPose:
     return LinkPose(*p.multiplyTransforms(outer.position, outer.orientation, inner.position, inner.orientation))
 
 
+def transform(position: Sequence[float], orientation: Sequence[float]) -> fcl.Transform:
+    """The FCL transform of a PyBullet pose (FCL's quaternions are w, x, y, z)."""
+    x, y, z, w = orientation
+    return fcl.Transform(np.array((w, x, y, z)), np.array(position))
+
+
 def put(obj: fcl.CollisionObject, pose: LinkPose) -> None:
-    """Move an FCL object to a PyBullet pose (FCL's quaternions are w, x, y, z)."""
-    x, y, z, w = pose.orientation
-    obj.setTransform(fcl.Transform(np.array((w, x, y, z)), np.array(pose.position)))
+    """Move an FCL object to a PyBullet pose."""
+    obj.setTransform(transform(pose.position, pose.orientation))
+
+
+def _frames(solids: Sequence[Solid]) -> tuple[list[tuple[int, LinkPose]], list[int]]:
+    """The distinct frames (link, pose in it) of `solids` and, per solid, its frame's
+    index: copies of one shape grown by different amounts share a frame, so that one
+    transform, worked out once, places them all."""
+    frames: list[tuple[int, LinkPose]] = []
+    index: dict[tuple[int, LinkPose], int] = {}
+    of = []
+    for solid in solids:
+        key = (solid.link, solid.local)
+        if key not in index:
+            index[key] = len(frames)
+            frames.append(key)
+        of.append(index[key])
+    return frames, of
 
 
 def _geometry(kind: int, dims: Sequence[float], grow: float) -> tuple[fcl.CollisionGeometry, LinkPose]:
@@ -265,7 +285,9 @@ class ArmSolids:
         self.clear_solids = urdf_solids(urdf, named, tolerances.arm_clearance)
         self.clear_objects = [fcl.CollisionObject(s.geometry, fcl.Transform()) for s in self.clear_solids]
         self._clear = _manager(self.clear_objects)
-        self._states: dict[int, Any] = {}
+        self._frames, frame_of = _frames([*self.solids, *self.clear_solids])
+        self._frame_of, self._clear_frame_of = frame_of[:len(self.solids)], frame_of[len(self.solids):]
+        self._placed: list[fcl.Transform] = []
         self._clear_placed = False
 
     def place(self, wrist: int | None = None) -> LinkPose | None:
@@ -274,25 +296,25 @@ class ArmSolids:
         links = self.links if wrist is None or wrist in self.links else (*self.links, wrist)
         states = dict(zip(links, p.getLinkStates(self.robot, links, computeForwardKinematics=True,
                                                  physicsClientId=self.client)))
-        self._put(self.solids, self.objects, states)
+        placed = []
+        for link, local in self._frames:
+            state = states[link]
+            placed.append(transform(*p.multiplyTransforms(state[4], state[5], *local)))
+        for obj, frame in zip(self.objects, self._frame_of):
+            obj.setTransform(placed[frame])
         for manager in (self.grown, self.shrunk, self.palm, self.fingertips):
             manager.update()
-        self._states, self._clear_placed = states, False
+        self._placed, self._clear_placed = placed, False
         return None if wrist is None else LinkPose(states[wrist][4], states[wrist][5])
 
     def clear(self) -> fcl.DynamicAABBTreeCollisionManager:
         """The solids grown by the arm clearance, where the last `place()` put the links."""
         if not self._clear_placed:
-            self._put(self.clear_solids, self.clear_objects, self._states)
+            for obj, frame in zip(self.clear_objects, self._clear_frame_of):
+                obj.setTransform(self._placed[frame])
             self._clear.update()
             self._clear_placed = True
         return self._clear
-
-    @staticmethod
-    def _put(solids: Sequence[Solid], objects: Sequence[fcl.CollisionObject], states: Mapping[int, Any]) -> None:
-        for solid, obj in zip(solids, objects):
-            state = states[solid.link]
-            put(obj, LinkPose(*p.multiplyTransforms(state[4], state[5], *solid.local)))
 
 
 class RobotBody:

@@ -22,24 +22,36 @@ CLEARANCE = 0.42
 ARM_OVERHANG = 0.06  # the idle arms' fingers reach 0.37 m from the centre, ahead of the shoulders
 
 
-def box_rectangles(client: int, boxes: Iterable[BoxRecord], max_z: float = 1.6,
-                   swinging: frozenset[tuple[int, int]] = frozenset()) -> list[tuple[np.ndarray, np.ndarray]]:
-    """Floor projections of boxes as (centre, axes*half) pairs: 2-vector, 2x2 matrix.
+Frame = tuple[tuple[float, float, float], tuple[float, float, float, float]]
+
+
+def box_frames(client: int, boxes: Iterable[BoxRecord]) -> dict[tuple[int, int], Frame]:
+    """The world frame of each (body, link) the boxes are given in, now."""
+    frames: dict[tuple[int, int], Frame] = {}
+    for rec in boxes:
+        key = (rec.body, rec.link)
+        if key not in frames:
+            if rec.link < 0:
+                frames[key] = p.getBasePositionAndOrientation(rec.body, physicsClientId=client)
+            else:
+                state = p.getLinkState(rec.body, rec.link, computeForwardKinematics=True, physicsClientId=client)
+                frames[key] = (state[4], state[5])
+    return frames
+
+
+def box_rectangles(client: int, boxes: Iterable[BoxRecord], frames: dict[tuple[int, int], Frame],
+                   max_z: float = 1.6, swinging: frozenset[tuple[int, int]] = frozenset()
+                   ) -> list[tuple[np.ndarray, np.ndarray]]:
+    """Floor projections of boxes, their links at `frames` (`box_frames`), as
+    (centre, axes*half) pairs: 2-vector, 2x2 matrix.
 
     The boxes of `swinging` links (body, link), the doors, grow by ARM_OVERHANG on every
     side: an open door stands free at arm height, where the round footprint does not
     cover the idle arms' fingers."""
     out = []
-    cache: dict[tuple[int, int], tuple] = {}
     for rec in boxes:
         key = (rec.body, rec.link)
-        if key not in cache:
-            if rec.link < 0:
-                cache[key] = p.getBasePositionAndOrientation(rec.body, physicsClientId=client)
-            else:
-                state = p.getLinkState(rec.body, rec.link, computeForwardKinematics=True, physicsClientId=client)
-                cache[key] = (state[4], state[5])
-        frame_pos, frame_orn = cache[key]
+        frame_pos, frame_orn = frames[key]
         local_orn = p.getQuaternionFromEuler([0, 0, rec.yaw])
         pos, orn = p.multiplyTransforms(frame_pos, frame_orn, rec.position, local_orn, physicsClientId=client)
         rot = np.array(p.getMatrixFromQuaternion(orn, physicsClientId=client)).reshape(3, 3)
@@ -59,6 +71,25 @@ def box_rectangles(client: int, boxes: Iterable[BoxRecord], max_z: float = 1.6,
         axes = np.stack([axis * ((u.max() - u.min()) / 2 + grow), perp * ((v.max() - v.min()) / 2 + grow)])
         out.append((centre, axes))
     return out
+
+
+class FloorRectangles:
+    """`box_rectangles` of one client, worked out again only where a box's frame has
+    moved since the last call (a door opened, an obstacle fell): the projection costs
+    milliseconds, the frames microseconds."""
+
+    def __init__(self, client: int) -> None:
+        self.client = client
+        self._last: tuple[tuple, list[tuple[np.ndarray, np.ndarray]]] | None = None
+
+    def __call__(self, boxes: Iterable[BoxRecord],
+                 swinging: frozenset[tuple[int, int]] = frozenset()) -> list[tuple[np.ndarray, np.ndarray]]:
+        boxes = tuple(boxes)
+        frames = box_frames(self.client, boxes)
+        key = (boxes, swinging, tuple(frames.items()))
+        if self._last is None or self._last[0] != key:
+            self._last = (key, box_rectangles(self.client, boxes, frames, swinging=swinging))
+        return list(self._last[1])
 
 
 class FloorGrid:

@@ -38,11 +38,17 @@ class _Tree:
     def __init__(self, root: Config) -> None:
         self.nodes = [root]
         self.parents = [-1]
+        # the nodes as rows of one array (grown by doubling), for the nearest-node search
+        self._rows = np.empty((16, len(root)))
+        self._rows[0] = root
 
     def nearest(self, q: Config) -> int:
-        return int(np.argmin([np.sum((n - q) ** 2) for n in self.nodes]))
+        return int(np.argmin(np.sum((self._rows[:len(self.nodes)] - q) ** 2, axis=1)))
 
     def add(self, q: Config, parent: int) -> int:
+        if len(self.nodes) == len(self._rows):
+            self._rows = np.concatenate([self._rows, np.empty_like(self._rows)])
+        self._rows[len(self.nodes)] = q
         self.nodes.append(q)
         self.parents.append(parent)
         return len(self.nodes) - 1

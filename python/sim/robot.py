@@ -27,7 +27,7 @@ from .base import BaseNavigate, BaseTurn
 from .controllers import ArmGoal, ArmsGoal, CameraGoal, DryGoal, GripperGoal
 from .goals import Failure, GoalError, GoalHandle, GoalKind
 from .gripper import Hands
-from .navigation import FloorGrid, box_rectangles
+from .navigation import FloorGrid, FloorRectangles
 from .robot_model import ARMS, RobotModel
 from .scene import Scene
 from .values import CameraState, LinkPose, Pose2D, RobotState
@@ -66,6 +66,7 @@ class Robot:
         self._base_velocity = (0.0, 0.0, 0.0)
         self.running: dict[str, tuple[GoalHandle, Any]] = {}
         self._floor_grid: tuple[tuple, FloorGrid] | None = None
+        self._rectangles = FloorRectangles(self.client)
         self.tails: dict[str, Any] = {}
         for arm in ARMS:
             self.model.set_arm(arm, model.IDLE)
@@ -195,7 +196,7 @@ class Robot:
         boxes = [b for b in self.scene.builder.boxes if b.body in self.static_bodies or b.body in self.obstacles]
         doors = frozenset((part.body, part.joint) for part in self.scene.kitchen.parts.values()
                           if part.kind == "revolute")
-        rects = box_rectangles(self.client, boxes, swinging=doors)
+        rects = self._rectangles(boxes, swinging=doors)
         for body in extra:
             if body not in self.static_bodies and body not in self.obstacles:
                 lo, hi = p.getAABB(body, physicsClientId=self.client)
