@@ -11,7 +11,8 @@
             must_be_class/1             % +Class
           ]).
 :- use_module(library(error), [must_be/2, domain_error/2]).
-:- use_module(object_models, [model_size/2, model_mass/2]).
+:- use_module(library(apply), [maplist/3]).
+:- use_module(object_models, [model_size/2, model_mass/2, model_handle_grasps/2]).
 
 /** <module> Ontology: the kinds of things in the kitchen and what they afford
 
@@ -108,9 +109,9 @@ has(furniture, hands, none).
 has(device, hands, none).
 has(person, hands, none).
 
-% The size and the mass of each type the simulator builds come from its model
-% (models/objects.json, read by object_models.pl: stated/3); classes without one state
-% them here.
+% The size and the mass of each type the simulator builds, and where the hands grip its
+% handles, come from its model (models/objects.json, read by object_models.pl:
+% stated/3); classes without one state them here.
 
 % Dishes.
 has(dishes, material, ceramic).
@@ -137,7 +138,6 @@ has(cooking_pot, material, steel).
 has(cooking_pot, contain_liquid, true).
 has(cooking_pot, hands, both).
 has(cooking_pot, grasp_approaches, [side]).
-has(cooking_pot, handles, [[0.0, 0.145, 0.045], [0.0, -0.145, 0.045]]).  % from its centre
 has(colander, material, plastic).
 has(colander, grasp_approaches, [top]).
 has(colander, grasp, pinch).                 % its rim, from above: too wide to wrap
@@ -208,6 +208,17 @@ stated(Class, size, Size) :-
     model_size(Class, Size).
 stated(Class, mass, Mass) :-
     model_mass(Class, Mass).
+stated(Class, handles, Handles) :-      % points relative to the object's centre
+    model_handle_grasps(Class, Points),
+    model_size(Class, [_, _, Height]),
+    maplist(from_centre(Height), Points, Handles).
+
+%   from_centre(+Height, +[X, Y, Z], -Point): a point of the body frame (the centre of
+%   the bottom face) from the centre of a thing Height high, to the micrometre.
+from_centre(Height, [X, Y, Z], [CX, CY, CZ]) :-
+    CX is round(X*1.0e6)/1.0e6,
+    CY is round(Y*1.0e6)/1.0e6,
+    CZ is round((Z - Height/2)*1.0e6)/1.0e6.
 
 %!  instance_of(?Individual, ?Class) is nondet.
 %

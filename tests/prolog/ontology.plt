@@ -118,6 +118,30 @@ test(sizes_from_the_object_models, [nondet, true(S0-M0-S1 == [0.08, 0.08, 0.1]-0
                        class_property(cup, size, S1),
                        ( object_models:object_models_load('models/objects.json'), delete_file(File) )).
 
+% Where the hands grip a pot's handles is its model's: the grasp point nearest each
+% handle bar, from the pot's centre (half its height below the body frame's origin); a
+% catalogue with the bars further out moves the grips, without a line of Prolog changed.
+test(handles_from_the_object_models, [nondet, true(H0-H1 == [[0.0, 0.145, 0.045], [0.0, -0.145, 0.045]]-
+                                                       [[0.0, 0.2, 0.05], [0.0, -0.2, 0.05]])]) :-
+    class_property(cooking_pot, handles, H0),
+    tmp_file_stream(text, File, Out),
+    format(Out, '{"types": {"cooking_pot": {"shape": "open_cylinder", "size": [0.15, 0.1, 0.006], "mass": 1,
+                  "handles": [[0, 0.19, 0.1, 0.05], [0, -0.19, 0.1, 0.05]],
+                  "grasps": {"a": [0, -0.2, 0.1], "b": [0, 0.2, 0.1], "c": [0, 0, 0.1]}}}}', []),
+    close(Out),
+    setup_call_cleanup(object_models:object_models_load(File),
+                       class_property(cooking_pot, handles, H1),
+                       ( object_models:object_models_load('models/objects.json'), delete_file(File) )).
+
+% Handle bars without grasp points to grip them by are refused, the file and type named.
+test(handles_without_grasps, [ error(existence_error(key, grasps), object_model(_, cooking_pot)),
+                               cleanup(delete_file(File)) ]) :-
+    tmp_file_stream(text, File, Out),
+    format(Out, '{"types": {"cooking_pot": {"shape": "box", "size": [0.1, 0.1, 0.1], "mass": 1,
+                  "handles": [[0, 0.1, 0.1, 0.05]]}}}', []),
+    close(Out),
+    object_models:object_models_load(File).
+
 % A catalogue entry without a mass is refused with the file and the type named, and the
 % models stay as they were.
 test(catalogue_entry_without_mass, [ error(existence_error(key, mass), object_model(_, cup)),
