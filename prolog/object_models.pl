@@ -81,7 +81,7 @@ object_models_load(File0) :-
             Models),
     retractall(model_(_, _, _)),
     retractall(model_handles_(_, _)),
-    forall(member(M-H, Models), assertz(M)),
+    forall(member(M-_, Models), assertz(M)),
     forall(( member(_-H, Models), H \= model_handles_(_, []) ), assertz(H)).
 :- det(object_models_load/1).
 
@@ -117,8 +117,11 @@ handle_grasps(Entry, Points) :-
 
 nearest_grasp(Candidates, [X, Y, Z|_], Point) :-
     !,
-    aggregate_all(min(D, P), ( member(P, Candidates), P = [PX, PY, PZ],
-                               D is (PX - X)**2 + (PY - Y)**2 + (PZ - Z)**2 ), min(_, Point)).
+    (   aggregate_all(min(D, P), ( member(P, Candidates), P = [PX, PY, PZ],
+                                   D is (PX - X)**2 + (PY - Y)**2 + (PZ - Z)**2 ), min(_, Point))
+    ->  true
+    ;   domain_error(grasp_points, Candidates)      % none of three coordinates
+    ).
 nearest_grasp(_, Bar, _) :-
     domain_error(handle_bar, Bar).
 
