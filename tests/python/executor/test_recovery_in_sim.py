@@ -1,13 +1,17 @@
-"""Injected faults on the cupboard path: the monitors notice them and the recover slots
-of the plans repair them, in the real simulator."""
+"""Injected faults on the cupboard path and on a cover: the monitors notice them and the
+recover slots of the plans repair them, in the real simulator."""
 from __future__ import annotations
+
+import math
 
 import pytest
 
 from executor.bridge import KnowledgeBase
 from executor.executive import Executive
 from executor.trace import Trace
+from ground_truth import pose
 from sim import FaultProfile, Sim
+from sim.verification import goal_verdict, held_things, open_containers
 
 GOAL = "entity_placed_at_location(some(entity,[type(cup)]),some(location,[on(table)]))"
 
@@ -45,3 +49,26 @@ def test_a_slip_is_noticed_by_the_touch_monitor_and_retried(kb):
     assert "slip" in {f["kind"] for f in result.injected_faults}
     decisions = {(e.data["failure"], e.data["decision"]) for e in trace.of_kind("recover")}
     assert ("entity_lost", "retry") in decisions
+
+
+def test_a_littered_cover_spot_is_cleared_and_the_cover_laid(kb):
+    """A dirty cup left on Alice's cover: putting her plate there fails as
+    location_occupied, the plan takes the cup away and lays the cover, checked on the
+    simulator's ground truth (her seat is the one the fault chose for seed 0)."""
+    goal = "set_the_table([alice])"
+    litter = {"probability": 1.0, "type": "cup", "colour": "yellow", "status": "dirty"}
+    sim = Sim(seed=0, faults=FaultProfile.none().with_overrides(littered_spot=litter))
+    try:
+        result = Executive(sim, kb, Trace()).run(goal, 0, time_limit=900, transform="default")
+        [fault] = [f for f in result.injected_faults if f["kind"] == "littered_spot"]
+        assert fault["detail"]["seat"] == "seat_south"
+        assert result.success, result.failure
+        assert any(f["kind"] == "location_occupied" and f["recovered"] for f in result.failures), result.failures
+        sim.step(120)
+        verdict = goal_verdict(sim, goal)
+        assert verdict is not None and verdict.holds, verdict
+        x, y, _, _, _ = pose(sim, fault["detail"]["object"])
+        assert math.dist((x, y), fault["detail"]["position"]) > 0.2
+        assert open_containers(sim) == [] and held_things(sim) == []
+    finally:
+        sim.close()
