@@ -20,6 +20,12 @@ from .world import WorldSpec
 
 DT = 1.0 / 240.0
 SOLVER_ITERATIONS = 20
+# The floor is a slab under the room and a metre beyond its walls, its top at z = 0: a
+# box, not a plane, since a plane's bounds are unbounded and put every link and every
+# shape of every object into a narrow-phase pair with it in every step (about half the
+# physics time of a kitchen at rest).
+FLOOR_BEYOND = 1.0
+FLOOR_THICKNESS = 0.2
 
 
 class Scene:
@@ -36,8 +42,7 @@ class Scene:
         p.setTimeStep(DT, physicsClientId=client)
         p.setPhysicsEngineParameter(numSolverIterations=SOLVER_ITERATIONS, deterministicOverlappingPairs=1,
                                     physicsClientId=client)
-        self.floor = p.createMultiBody(0, p.createCollisionShape(p.GEOM_PLANE, physicsClientId=client),
-                                       physicsClientId=client)
+        self.floor = self._floor(world)
         self.builder = BodyBuilder(client)
         self.kitchen = build_kitchen(world, self.builder)
         for part in self.kitchen.parts.values():
@@ -50,6 +55,14 @@ class Scene:
         self._names.update({d.switch: f"{d.name}_switch" for d in self.kitchen.devices.values()})
         self._names.update({wall: "wall" for wall in self.kitchen.walls})
         self._names[self.floor] = "floor"
+
+    def _floor(self, world: WorldSpec) -> int:
+        """The floor slab: the room's floor and FLOOR_BEYOND around it, top at z = 0."""
+        width, depth = world.room_size
+        half = [width / 2 + FLOOR_BEYOND, depth / 2 + FLOOR_BEYOND, FLOOR_THICKNESS / 2]
+        shape = p.createCollisionShape(p.GEOM_BOX, halfExtents=half, physicsClientId=self.client)
+        return p.createMultiBody(0, shape, basePosition=[width / 2, depth / 2, -FLOOR_THICKNESS / 2],
+                                 physicsClientId=self.client)
 
     @property
     def time(self) -> float:
