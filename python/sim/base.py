@@ -13,11 +13,12 @@ from __future__ import annotations
 import math
 from typing import Any, Protocol
 
+import numpy as np
 import pybullet as p
 
 from .contacts import contact_points
 from .goals import GoalError
-from .navigation import FOOTPRINT, FloorGrid, angle_diff
+from .navigation import FOOTPRINT, IDLE_REACH, FloorGrid, Reach, angle_diff
 from .robot_model import RobotModel
 from .values import Pose2D
 
@@ -26,6 +27,8 @@ ANGULAR_ACCELERATION = 2.0
 CHECK_EVERY = 6
 ESCAPE_DISTANCE = 0.3   # m a drive may push a loose thing it touched at its start
 SKIRT_HEIGHT = 0.03     # m: a loose thing on the floor lower than this the base's skirt pushes aside
+REACH_MARGIN = 0.04     # m kept beyond an arm held out, from what stands as tall as it
+REACH_HEIGHT_MARGIN = 0.05  # m: furniture this much below an arm held out counts as meeting it
 
 
 def _avoided(value: Any) -> tuple[tuple[float, float, float, float], ...]:
@@ -63,7 +66,9 @@ class Chassis(Protocol):
     def body_name(self, body: int) -> str: ...
 
     def floor_grid(self, extra: set[int] = ...,
-                   avoid: tuple[tuple[float, float, float, float], ...] = ...) -> FloorGrid: ...
+                   avoid: tuple[tuple[float, float, float, float], ...] = ..., min_top: float = ...) -> FloorGrid: ...
+
+    def reach(self) -> Reach: ...
 
 
 class BaseController:
@@ -175,9 +180,22 @@ class BaseNavigate(BaseController):
         if not grid.free(*self.goal):
             raise GoalError("location_unreachable", reason="the goal pose is inside furniture or an obstacle",
                             x=self.goal[0], y=self.goal[1], clearance=round(grid.clearance_at(*self.goal), 3))
+        # an arm held out beyond the idle arms sweeps a wider circle at its height: keep
+        # that reach from what stands that tall where a path does (navigation.py); not
+        # where a hand or what it carries is over furniture still (a fork just taken out
+        # of a drawer), which a drive away from it would drag along
+        reach = robot.reach()
+        tall = (robot.floor_grid(extra, min_top=round(reach.low - REACH_HEIGHT_MARGIN, 2))
+                if reach.radius > IDLE_REACH else None)
+        if tall is not None and np.any(grid.exact(np.array(reach.hands)) <= 0.0):
+            tall = None
+        # the whole reach kept, else half of what it reaches out beyond the idle arms
+        kept = ((reach.radius + REACH_MARGIN, (reach.radius + REACH_MARGIN + IDLE_REACH) / 2)
+                if tall is not None else ())
         path: list[tuple[float, float]] = [(x, y)]
         for target in [*self.waypoints, self.goal]:
-            leg = grid.plan(path[-1], target)
+            leg = next((leg for radius in kept if (leg := grid.plan(path[-1], target, tall, radius))), None) \
+                or grid.plan(path[-1], target)
             if leg is None:
                 raise GoalError("navigation_blocked", reason="no collision-free path", x=target[0], y=target[1])
             path += leg[1:]
@@ -227,8 +245,8 @@ class BaseNavigate(BaseController):
             self._check_contacts(x, y, yaw)
         remaining = self._remaining(nx, ny)
         yaw_done = self.yaw is None or abs(angle_diff(self.yaw, nyaw)) < 0.01
-        if remaining < 1e-4 and yaw_done:
-            robot.set_base(nx, ny, self.yaw if self.yaw is not None else nyaw, (0.0, 0.0, 0.0))
+        if remaining < 1e-4 and yaw_done:    # at the goal itself, whichever way the path came
+            robot.set_base(*self.goal, self.yaw if self.yaw is not None else nyaw, (0.0, 0.0, 0.0))
             return True
         if not self.finished and yaw_done and self.end_vel > 0 and self.speed <= self.end_vel + 1e-6 \
                 and remaining <= self.end_vel ** 2 / (2 * ACCELERATION) + 1e-3:

@@ -4,12 +4,21 @@ The floor plan is rasterised from the boxes of the static bodies at their curren
 (so an open door or a pulled-out drawer blocks the floor it covers) and from obstacle
 bodies. A cell is blocked when the footprint (base radius plus arm overhang) centred on it
 would overlap a box; cells near boxes cost more, so that paths keep some clearance.
+
+An arm held out beyond the footprint (carrying a cup out in front, the elbow out to the
+side) sweeps a wider circle at its height: the drive then also keeps that reach from the
+boxes tall enough to meet the arm (`FloorGrid.plan` with a `Reach`), except near its
+start and its goal, where it may stand as close to them as it stands there and move away
+(or towards the goal) at REACH_SLOPE metres of clearance per metre driven. Where no path
+keeps that reach, the drive (`BaseNavigate`) keeps half of what the arm reaches beyond the
+idle arms, and where none keeps that either, the footprint only, as with idle arms.
 """
 from __future__ import annotations
 
 import heapq
 import math
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass
 
 import numpy as np
 import pybullet as p
@@ -20,9 +29,12 @@ RESOLUTION = 0.05
 FOOTPRINT = 0.32  # base radius 0.26 and a 6 cm margin; lets the base pass the 0.7 m gap south of the table
 CLEARANCE = 0.42
 ARM_OVERHANG = 0.06  # the idle arms' fingers reach 0.37 m from the centre, ahead of the shoulders
+IDLE_REACH = 0.40  # m from the centre: arms reaching no further than this are planned for as idle
+REACH_SLOPE = 0.5  # m of reach clearance to gain per metre driven away from the start (or goal)
 
 
 Frame = tuple[tuple[float, float, float], tuple[float, float, float, float]]
+Kept = Callable[[np.ndarray], np.ndarray]   # floor points (..., 2) -> whether each keeps the reach
 
 
 def box_frames(client: int, boxes: Iterable[BoxRecord]) -> dict[tuple[int, int], Frame]:
@@ -39,11 +51,22 @@ def box_frames(client: int, boxes: Iterable[BoxRecord]) -> dict[tuple[int, int],
     return frames
 
 
+@dataclass(frozen=True)
+class Reach:
+    """How far out the robot's arms (and what they hold) reach from the base's centre
+    (m), the height of their lowest point that far out (m), and where on the floor the
+    hands and what they carry are (x, y)."""
+
+    radius: float
+    low: float
+    hands: tuple[tuple[float, float], ...] = ()
+
+
 def box_rectangles(client: int, boxes: Iterable[BoxRecord], frames: dict[tuple[int, int], Frame],
-                   max_z: float = 1.6, swinging: frozenset[tuple[int, int]] = frozenset()
-                   ) -> list[tuple[np.ndarray, np.ndarray]]:
-    """Floor projections of boxes, their links at `frames` (`box_frames`), as
-    (centre, axes*half) pairs: 2-vector, 2x2 matrix.
+                   max_z: float = 1.6, swinging: frozenset[tuple[int, int]] = frozenset(),
+                   min_top: float = 0.02) -> list[tuple[np.ndarray, np.ndarray]]:
+    """Floor projections of boxes whose top is above `min_top`, their links at `frames`
+    (`box_frames`), as (centre, axes*half) pairs: 2-vector, 2x2 matrix.
 
     The boxes of `swinging` links (body, link), the doors, grow by ARM_OVERHANG on every
     side: an open door stands free at arm height, where the round footprint does not
@@ -58,7 +81,7 @@ def box_rectangles(client: int, boxes: Iterable[BoxRecord], frames: dict[tuple[i
         half = np.array(rec.half)
         corners = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)]) * half
         world = corners @ rot.T + np.array(pos)
-        if world[:, 2].min() > max_z or world[:, 2].max() < 0.02:
+        if world[:, 2].min() > max_z or world[:, 2].max() < min_top:
             continue
         axis = rot[:2, 0]
         norm = float(np.linalg.norm(axis))
@@ -80,16 +103,21 @@ class FloorRectangles:
 
     def __init__(self, client: int) -> None:
         self.client = client
-        self._last: tuple[tuple, list[tuple[np.ndarray, np.ndarray]]] | None = None
+        # the last answer for each lowest top asked for (the floor's, an arm's height)
+        self._last: dict[float, tuple[tuple, list[tuple[np.ndarray, np.ndarray]]]] = {}
 
-    def __call__(self, boxes: Iterable[BoxRecord],
-                 swinging: frozenset[tuple[int, int]] = frozenset()) -> list[tuple[np.ndarray, np.ndarray]]:
+    def __call__(self, boxes: Iterable[BoxRecord], swinging: frozenset[tuple[int, int]] = frozenset(),
+                 min_top: float = 0.02) -> list[tuple[np.ndarray, np.ndarray]]:
         boxes = tuple(boxes)
         frames = box_frames(self.client, boxes)
         key = (boxes, swinging, tuple(frames.items()))
-        if self._last is None or self._last[0] != key:
-            self._last = (key, box_rectangles(self.client, boxes, frames, swinging=swinging))
-        return list(self._last[1])
+        last = self._last.get(min_top)
+        if last is None or last[0] != key:
+            if len(self._last) > 4:
+                self._last.clear()
+            last = self._last[min_top] = (key, box_rectangles(self.client, boxes, frames, swinging=swinging,
+                                                              min_top=min_top))
+        return list(last[1])
 
 
 class FloorGrid:
@@ -137,22 +165,35 @@ class FloorGrid:
         """True if the footprint centred on the point touches no box."""
         return self.clearance_at(x, y) >= FOOTPRINT
 
-    def _line_free(self, a: tuple[float, float], b: tuple[float, float]) -> bool:
+    def _line_free(self, a: tuple[float, float], b: tuple[float, float], kept: Kept | None = None) -> bool:
         steps = max(2, int(math.dist(a, b) / (RESOLUTION / 2)))
         t = np.linspace(0.0, 1.0, steps + 1)[:, None]
         points = np.asarray(a, float) + (np.asarray(b, float) - np.asarray(a, float)) * t
-        return bool(np.all(self.exact(points) >= FOOTPRINT))
+        if not np.all(self.exact(points) >= FOOTPRINT):
+            return False
+        return kept is None or bool(np.all(kept(points[1:-1])))
 
-    def plan(self, start: tuple[float, float], goal: tuple[float, float]) -> list[tuple[float, float]] | None:
+    def _centres_grid(self) -> np.ndarray:
+        """The cells' centres, (nx, ny, 2)."""
+        xs = (np.arange(self.nx) + 0.5) * RESOLUTION
+        ys = (np.arange(self.ny) + 0.5) * RESOLUTION
+        return np.stack(np.meshgrid(xs, ys, indexing="ij"), axis=-1)
+
+    def plan(self, start: tuple[float, float], goal: tuple[float, float], tall: FloorGrid | None = None,
+             reach: float = 0.0) -> list[tuple[float, float]] | None:
         """A shortcut A* path from start to goal (both included), or None if there is none.
 
         The start cell may lie inside the footprint margin (the robot stands close to
         furniture after a reach, or a door it opened swung towards it); the search leaves
-        it through cells of growing clearance for free cells.
+        it through cells of growing clearance for free cells. With `tall` (the grid of
+        the boxes an arm held out meets) the path also keeps `reach` from those boxes,
+        relaxed near the start and the goal (`_reach_kept`).
         """
         if not self.free(*goal):
             return None
+        kept = _reach_kept(tall, reach, start, goal) if tall is not None else None
         s, g = self.cell(*start), self.cell(*goal)
+        kept_cells = kept(self._centres_grid()) if kept is not None else None
         frontier = [(0.0, 0.0, s)]
         came: dict[tuple[int, int], tuple[int, int] | None] = {s: None}
         cost = {s: 0.0}
@@ -169,6 +210,8 @@ class FloorGrid:
                     continue
                 clear = self.clearance[nxt]
                 if clear < FOOTPRINT and clear < self.clearance[cur] and nxt != g:
+                    continue
+                if kept is not None and not kept_cells[nxt] and nxt != g:
                     continue
                 penalty = 1.0 + 3.0 * max(0.0, CLEARANCE - clear) / CLEARANCE
                 new = c + step * RESOLUTION * penalty
@@ -190,11 +233,26 @@ class FloorGrid:
         k = 0
         while k < len(cells) - 1:
             far = len(cells) - 1
-            while far > k + 1 and not self._line_free(cells[k], cells[far]):
+            while far > k + 1 and not self._line_free(cells[k], cells[far], kept):
                 far -= 1
             path.append(cells[far])
             k = far
         return path
+
+
+def _reach_kept(tall: FloorGrid, reach: float, start: tuple[float, float], goal: tuple[float, float]) -> Kept:
+    """Whether points (..., 2) keep the reach from the tall boxes: at least `reach`, or
+    as close as the start (the goal) stands to them plus REACH_SLOPE times the distance
+    from it, whichever is less."""
+    at_start, at_goal = tall.clearance_at(*start), tall.clearance_at(*goal)
+    start_xy, goal_xy = np.asarray(start, float), np.asarray(goal, float)
+
+    def kept(points: np.ndarray) -> np.ndarray:
+        near_start = at_start + REACH_SLOPE * np.linalg.norm(points - start_xy, axis=-1)
+        near_goal = at_goal + REACH_SLOPE * np.linalg.norm(points - goal_xy, axis=-1)
+        need = np.minimum(reach, np.minimum(near_start, near_goal)) - 1e-9
+        return tall.exact(points) >= need
+    return kept
 
 
 def angle_diff(a: float, b: float) -> float:

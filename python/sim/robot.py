@@ -27,7 +27,7 @@ from .base import BaseNavigate, BaseTurn
 from .controllers import ArmGoal, ArmsGoal, CameraGoal, DryGoal, GripperGoal
 from .goals import Failure, GoalError, GoalHandle, GoalKind
 from .gripper import Hands
-from .navigation import FloorGrid, FloorRectangles
+from .navigation import FOOTPRINT, FloorGrid, FloorRectangles, Reach
 from .robot_model import ARMS, RobotModel
 from .scene import Scene
 from .values import CameraState, LinkPose, Pose2D, RobotState
@@ -65,7 +65,7 @@ class Robot:
         self._base = Pose2D(*start)
         self._base_velocity = (0.0, 0.0, 0.0)
         self.running: dict[str, tuple[GoalHandle, Any]] = {}
-        self._floor_grid: tuple[tuple, FloorGrid] | None = None
+        self._floor_grids: dict[float, tuple[tuple, FloorGrid]] = {}   # by the lowest top
         self._rectangles = FloorRectangles(self.client)
         self.tails: dict[str, Any] = {}
         for arm in ARMS:
@@ -190,13 +190,15 @@ class Robot:
         return (x + math.cos(yaw) * sx - math.sin(yaw) * sy, y + math.sin(yaw) * sx + math.cos(yaw) * sy, sz)
 
     def floor_grid(self, extra: set[int] = frozenset(),  # type: ignore[assignment]
-                   avoid: tuple[tuple[float, float, float, float], ...] = ()) -> FloorGrid:
+                   avoid: tuple[tuple[float, float, float, float], ...] = (), min_top: float = 0.02) -> FloorGrid:
         """The floor plan now: furniture at its current articulation, obstacles, extra bodies,
-        and the rectangles [x, y, half_x, half_y] a goal asks to avoid."""
+        and the rectangles [x, y, half_x, half_y] a goal asks to avoid; of the boxes those
+        whose top is above `min_top` (m: the floor's plan, or that of the furniture an arm
+        held out at that height meets)."""
         boxes = [b for b in self.scene.builder.boxes if b.body in self.static_bodies or b.body in self.obstacles]
         doors = frozenset((part.body, part.joint) for part in self.scene.kitchen.parts.values()
                           if part.kind == "revolute")
-        rects = self._rectangles(boxes, swinging=doors)
+        rects = self._rectangles(boxes, swinging=doors, min_top=min_top)
         for body in extra:
             if body not in self.static_bodies and body not in self.obstacles:
                 lo, hi = p.getAABB(body, physicsClientId=self.client)
@@ -205,11 +207,34 @@ class Robot:
         for x, y, hx, hy in avoid:
             rects.append((np.array([x, y]), np.diag([hx, hy])))
         key = tuple(round(float(v), 4) for centre, axes in rects for v in (*centre, *axes.ravel()))
-        if self._floor_grid is None or self._floor_grid[0] != key:
+        last = self._floor_grids.get(min_top)
+        if last is None or last[0] != key:
             # The clearance grid costs a pass over the floor a box; the floor plan changes
             # only when a door, a drawer or an obstacle moves.
-            self._floor_grid = (key, FloorGrid(self.scene.world.room_size, rects))
-        return self._floor_grid[1]
+            if len(self._floor_grids) > 4:
+                self._floor_grids.clear()
+            last = self._floor_grids[min_top] = (key, FloorGrid(self.scene.world.room_size, rects))
+        return last[1]
+
+    def reach(self) -> Reach:
+        """How far out from the base's centre the arms' links and what the hands carry
+        reach now, the height of the lowest of them beyond the base's footprint (from
+        their bounding boxes), and where the hands and what they carry are."""
+        x, y, _ = self._base
+        parts = [(self.model.body, link) for arm in ARMS for link in self.model.arms[arm].links]
+        # a door or drawer held by its handle is not carried: the base drives with it
+        parts += [(g.body, -1) for g in self.hands.grasps.values() if not g.articulated]
+        radius, low = 0.0, math.inf
+        for body, link in parts:
+            lo, hi = p.getAABB(body, link, physicsClientId=self.client)
+            out = max(math.hypot(cx - x, cy - y) for cx in (lo[0], hi[0]) for cy in (lo[1], hi[1]))
+            radius = max(radius, out)
+            if out > FOOTPRINT:
+                low = min(low, lo[2])
+        hands = [self.model.grasp_pose(arm).position[:2] for arm in ARMS]
+        hands += [p.getBasePositionAndOrientation(body, physicsClientId=self.client)[0][:2]
+                  for body, link in parts if link == -1]
+        return Reach(radius, low if low < math.inf else 0.0, tuple((float(hx), float(hy)) for hx, hy in hands))
 
     def hands_held(self) -> set[int]:
         return {g.body for g in self.hands.grasps.values()}
