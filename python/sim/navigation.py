@@ -34,7 +34,9 @@ REACH_SLOPE = 0.5  # m of reach clearance to gain per metre driven away from the
 
 
 Frame = tuple[tuple[float, float, float], tuple[float, float, float, float]]
-Kept = Callable[[np.ndarray], np.ndarray]   # floor points (..., 2) -> whether each keeps the reach
+# floor points (..., 2), and their clearances where known -> whether each keeps the reach
+Kept = Callable[..., np.ndarray]
+MOVES = [(dx, dy, math.hypot(dx, dy)) for dx in (-1, 0, 1) for dy in (-1, 0, 1) if dx or dy]
 
 
 def box_frames(client: int, boxes: Iterable[BoxRecord]) -> dict[tuple[int, int], Frame]:
@@ -137,18 +139,24 @@ class FloorGrid:
             self._centres = np.array([c for c, _ in rectangles], float)   # (R, 2)
             self._half = np.linalg.norm(axes, axis=2)                     # (R, 2)
             self._units = axes / np.maximum(self._half[..., None], 1e-9)  # (R, 2, 2)
+            extent = np.abs(axes[:, 0]) + np.abs(axes[:, 1])               # (R, 2): the boxes' bounds
+            self._low, self._high = self._centres - extent, self._centres + extent
         self.clearance = self.exact(np.stack([gx, gy], axis=-1))
+        self._lists: tuple[list[float], list[float]] | None = None   # _search_lists
 
-    def exact(self, points: np.ndarray) -> np.ndarray:
-        """Distance from points (..., 2) to the nearest box or room wall (negative inside a box)."""
+    def exact(self, points: np.ndarray, boxes: np.ndarray | None = None) -> np.ndarray:
+        """Distance from points (..., 2) to the nearest box or room wall (negative inside a
+        box); of the boxes only those `boxes` (a mask) selects, where given."""
         points = np.asarray(points, float)
         gx, gy = points[..., 0], points[..., 1]
         clearance = np.minimum(np.minimum(gx, self.size[0] - gx), np.minimum(gy, self.size[1] - gy))
-        if not self.rectangles:
+        if not self.rectangles or boxes is not None and not boxes.any():
             return clearance
-        rel = points[..., None, :] - self._centres                         # (..., R, 2)
-        u = np.abs(np.sum(rel * self._units[:, 0], axis=-1)) - self._half[:, 0]
-        v = np.abs(np.sum(rel * self._units[:, 1], axis=-1)) - self._half[:, 1]
+        centres, units, half = ((self._centres, self._units, self._half) if boxes is None
+                                else (self._centres[boxes], self._units[boxes], self._half[boxes]))
+        rel = points[..., None, :] - centres                               # (..., R, 2)
+        u = np.abs(np.sum(rel * units[:, 0], axis=-1)) - half[:, 0]
+        v = np.abs(np.sum(rel * units[:, 1], axis=-1)) - half[:, 1]
         outside = np.hypot(np.maximum(u, 0), np.maximum(v, 0))
         inside = np.minimum(np.maximum(u, v), 0)
         return np.minimum(clearance, np.min(outside + inside, axis=-1))
@@ -169,9 +177,22 @@ class FloorGrid:
         steps = max(2, int(math.dist(a, b) / (RESOLUTION / 2)))
         t = np.linspace(0.0, 1.0, steps + 1)[:, None]
         points = np.asarray(a, float) + (np.asarray(b, float) - np.asarray(a, float)) * t
-        if not np.all(self.exact(points) >= FOOTPRINT):
+        # only the boxes whose bounds come within the footprint of the segment's can be that near
+        near = None
+        if self.rectangles:
+            low, high = np.minimum(a, b) - FOOTPRINT - 1e-6, np.maximum(a, b) + FOOTPRINT + 1e-6
+            near = np.all((self._high >= low) & (self._low <= high), axis=1)
+        if not np.all(self.exact(points, near) >= FOOTPRINT):
             return False
         return kept is None or bool(np.all(kept(points[1:-1])))
+
+    def _search_lists(self) -> tuple[list[float], list[float]]:
+        """The cells' clearances and the cost factor of a step into each (paths keep some
+        clearance: cells nearer than CLEARANCE to a box cost up to four times more), flat."""
+        if self._lists is None:
+            clear = self.clearance.ravel().tolist()
+            self._lists = (clear, [1.0 + 3.0 * max(0.0, CLEARANCE - c) / CLEARANCE for c in clear])
+        return self._lists
 
     def _centres_grid(self) -> np.ndarray:
         """The cells' centres, (nx, ny, 2)."""
@@ -193,40 +214,48 @@ class FloorGrid:
             return None
         kept = _reach_kept(tall, reach, start, goal) if tall is not None else None
         s, g = self.cell(*start), self.cell(*goal)
-        kept_cells = kept(self._centres_grid()) if kept is not None else None
-        frontier = [(0.0, 0.0, s)]
-        came: dict[tuple[int, int], tuple[int, int] | None] = {s: None}
-        cost = {s: 0.0}
-        moves = [(dx, dy, math.hypot(dx, dy)) for dx in (-1, 0, 1) for dy in (-1, 0, 1) if dx or dy]
+        ny = self.ny
+        # cells as flat indices i * ny + j (their order is that of (i, j)), the clearances
+        # and step costs as lists: the search reads them cell by cell
+        clear_at, penalty_at = self._search_lists()
+        kept_at = (kept(self._centres_grid(), tall.clearance).ravel().tolist()
+                   if kept is not None and tall is not None else None)
+        start_index, goal_index = s[0] * ny + s[1], g[0] * ny + g[1]
+        frontier = [(0.0, 0.0, start_index)]
+        came: dict[int, int | None] = {start_index: None}
+        cost = {start_index: 0.0}
         while frontier:
             _, c, cur = heapq.heappop(frontier)
-            if cur == g:
+            if cur == goal_index:
                 break
             if c > cost[cur]:
                 continue
-            for dx, dy, step in moves:
-                nxt = (cur[0] + dx, cur[1] + dy)
-                if not (0 <= nxt[0] < self.nx and 0 <= nxt[1] < self.ny):
+            ci, cj = divmod(cur, ny)
+            here = clear_at[cur]
+            for dx, dy, step in MOVES:
+                ni, nj = ci + dx, cj + dy
+                if not (0 <= ni < self.nx and 0 <= nj < ny):
                     continue
-                clear = self.clearance[nxt]
-                if clear < FOOTPRINT and clear < self.clearance[cur] and nxt != g:
+                nxt = ni * ny + nj
+                clear = clear_at[nxt]
+                if clear < FOOTPRINT and clear < here and nxt != goal_index:
                     continue
-                if kept is not None and not kept_cells[nxt] and nxt != g:
+                if kept_at is not None and not kept_at[nxt] and nxt != goal_index:
                     continue
-                penalty = 1.0 + 3.0 * max(0.0, CLEARANCE - clear) / CLEARANCE
-                new = c + step * RESOLUTION * penalty
+                new = c + step * RESOLUTION * penalty_at[nxt]
                 if new < cost.get(nxt, math.inf):
                     cost[nxt] = new
                     came[nxt] = cur
-                    h = math.dist(nxt, g) * RESOLUTION
+                    h = math.dist((ni, nj), g) * RESOLUTION
                     heapq.heappush(frontier, (new + h, new, nxt))
-        if g not in came:
+        if goal_index not in came:
             return None
         cells = []
-        cur: tuple[int, int] | None = g
-        while cur is not None:
-            cells.append(((cur[0] + 0.5) * RESOLUTION, (cur[1] + 0.5) * RESOLUTION))
-            cur = came[cur]
+        at: int | None = goal_index
+        while at is not None:
+            i, j = divmod(at, ny)
+            cells.append(((i + 0.5) * RESOLUTION, (j + 0.5) * RESOLUTION))
+            at = came[at]
         cells.reverse()
         cells[0], cells[-1] = start, goal
         path = [cells[0]]
@@ -247,11 +276,11 @@ def _reach_kept(tall: FloorGrid, reach: float, start: tuple[float, float], goal:
     at_start, at_goal = tall.clearance_at(*start), tall.clearance_at(*goal)
     start_xy, goal_xy = np.asarray(start, float), np.asarray(goal, float)
 
-    def kept(points: np.ndarray) -> np.ndarray:
+    def kept(points: np.ndarray, clearance: np.ndarray | None = None) -> np.ndarray:
         near_start = at_start + REACH_SLOPE * np.linalg.norm(points - start_xy, axis=-1)
         near_goal = at_goal + REACH_SLOPE * np.linalg.norm(points - goal_xy, axis=-1)
         need = np.minimum(reach, np.minimum(near_start, near_goal)) - 1e-9
-        return tall.exact(points) >= need
+        return (tall.exact(points) if clearance is None else clearance) >= need
     return kept
 
 
