@@ -183,10 +183,11 @@ class BaseNavigate(BaseController):
         # an arm held out beyond the idle arms sweeps a wider circle at its height: keep
         # that reach from what stands that tall where a path does (navigation.py); not
         # where a hand or what it carries is over furniture still (a fork just taken out
-        # of a drawer), which a drive away from it would drag along
+        # of a drawer), which a drive away from it would drag along, nor where a hand
+        # pulls a drawer, whose path the drive is
         reach = robot.reach()
         tall = (robot.floor_grid(extra, min_top=round(reach.low - REACH_HEIGHT_MARGIN, 2))
-                if reach.radius > IDLE_REACH else None)
+                if reach.radius > IDLE_REACH and not reach.pulling else None)
         if tall is not None and np.any(grid.exact(np.array(reach.hands)) <= 0.0):
             tall = None
         # the whole reach kept, else half of what it reaches out beyond the idle arms

@@ -56,12 +56,13 @@ def box_frames(client: int, boxes: Iterable[BoxRecord]) -> dict[tuple[int, int],
 @dataclass(frozen=True)
 class Reach:
     """How far out the robot's arms (and what they hold) reach from the base's centre
-    (m), the height of their lowest point that far out (m), and where on the floor the
-    hands and what they carry are (x, y)."""
+    (m), the height of their lowest point that far out (m), where on the floor the hands
+    and what they carry are (x, y), and whether a hand holds a door or a drawer."""
 
     radius: float
     low: float
     hands: tuple[tuple[float, float], ...] = ()
+    pulling: bool = False   # a hand holds a door or drawer by its handle
 
 
 def box_rectangles(client: int, boxes: Iterable[BoxRecord], frames: dict[tuple[int, int], Frame],

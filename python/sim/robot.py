@@ -219,7 +219,8 @@ class Robot:
     def reach(self) -> Reach:
         """How far out from the base's centre the arms' links and what the hands carry
         reach now, the height of the lowest of them beyond the base's footprint (from
-        their bounding boxes), and where the hands and what they carry are."""
+        their bounding boxes), where the hands and what they carry are, and whether a
+        hand holds a door or drawer."""
         x, y, _ = self._base
         parts = [(self.model.body, link) for arm in ARMS for link in self.model.arms[arm].links]
         # a door or drawer held by its handle is not carried: the base drives with it
@@ -234,7 +235,8 @@ class Robot:
         hands = [self.model.grasp_pose(arm).position[:2] for arm in ARMS]
         hands += [p.getBasePositionAndOrientation(body, physicsClientId=self.client)[0][:2]
                   for body, link in parts if link == -1]
-        return Reach(radius, low if low < math.inf else 0.0, tuple((float(hx), float(hy)) for hx, hy in hands))
+        return Reach(radius, low if low < math.inf else 0.0, tuple((float(hx), float(hy)) for hx, hy in hands),
+                     any(g.articulated for g in self.hands.grasps.values()))
 
     def hands_held(self) -> set[int]:
         return {g.body for g in self.hands.grasps.values()}
