@@ -19,6 +19,8 @@
             object_unreached/2,         % +Object, +How
             object_beyond_reach/1,      % ?Object
             object_out_of_reach/1,      % ?Object
+            spot_unreached/1,           % +[X, Y, Z]
+            spot_unreached_near/2,      % +X, +Y
             part_state/3,               % ?Part, ?Key, ?Value
             container_open/1,           % ?Container
             robot_state_update/1,       % +Dict
@@ -43,6 +45,7 @@
 :- use_module(beliefs/objects, [object_beliefs_reset/0]).
 :- use_module(beliefs/parts, [part_states_reset/0]).
 :- use_module(beliefs/reports, [reports_reset/0]).
+:- use_module(beliefs/spots, [spot_beliefs_reset/0]).
 :- reexport(beliefs/janus_values, [janus_value/2]).
 :- reexport(beliefs/clock, [belief_now/1]).
 :- reexport(beliefs/robot,
@@ -58,6 +61,7 @@
               objects_expected/2, objects_unseen/1
             ]).
 :- reexport(beliefs/parts, [part_state/3, container_open/1]).
+:- reexport(beliefs/spots, [spot_unreached/1, spot_unreached_near/2]).
 :- reexport(beliefs/percepts, [belief_percepts/3, belief_frame/3]).
 :- reexport(beliefs/reports,
             [ failure_report/1, failure/5, goal_outcome_report/1, goal_outcome/4 ]).
@@ -108,5 +112,6 @@ beliefs_reset :-
     robot_state_reset,
     belief_clock_reset,
     reports_reset,
+    spot_beliefs_reset,
     garbage_collect_clauses.            % drop the erased clauses from the indexes now
 :- det(beliefs_reset/0).

@@ -215,6 +215,7 @@ property(location, standing_for(T), [point(T)]).
 property(location, reachable_with(H), [hand_arg(H)]).
 property(location, visible, []).
 property(location, in_a_cover, []).
+property(location, unreached, []).
 property(location, not(P), [negated(location, P)]).
 property(hand, hand_free, []).
 property(hand, gripable_with(E), [entity(E)]).

@@ -115,12 +115,19 @@ executive_transformations(Text, Names) :-
 %   The plan of the goal as the executive will run it, with the transformations
 %   SelectionText selects (the selection of runs is left as it was): Dict has the goal,
 %   the plan pretty printed (plan), and the transformations applied (applied, as in
-%   executive_plan/2).  Designators the rules refer to are made now, as in a run.
+%   executive_plan/2).  As at the start of a run: from no beliefs and no designators
+%   (executive_reset/0), in a snapshot of the database, so that the beliefs and
+%   designators there are now stay as they are; the designators the rules refer to are
+%   made there, as in a run.
 %
 %   @error existence_error(plan, Goal) if no plan achieves the goal.
 
-executive_plan_transformed(Text, Selection,
-                           _{goal: G, plan: PlanText, applied: Entries, designators: Designators}) :-
+executive_plan_transformed(Text, Selection, Dict) :-
+    snapshot(( executive_reset,
+               plan_transformed_dict(Text, Selection, Dict) )).
+
+plan_transformed_dict(Text, Selection,
+                      _{goal: G, plan: PlanText, applied: Entries, designators: Designators}) :-
     goal_term(Text, Goal),
     transformation_names(Selection, Names),
     goal_text_readable(Goal, G),

@@ -20,7 +20,7 @@
                                   place_at/2, standing_pose/2, furniture/2,
                                   articulation/3]).
 :- use_module('../beliefs', [objects_at/2, object_pose/2, object_type/2,
-                             robot_base_pose/1, object_location/2]).
+                             robot_base_pose/1, object_location/2, spot_unreached_near/2]).
 :- use_module('../designators', [designator_solution/2]).
 :- use_module('../geometry', [geometric_property/2]).
 :- use_module('../devices', [device_switch_position/2]).
@@ -43,6 +43,8 @@ Properties:
   - standing_for(T): base poses `[X, Y, Yaw]` from which to work at T
   - reachable_with(H), visible: asked of the geometry oracle; false rejects a spot
   - in_a_cover: within 15 cm of where a thing goes in the cover of any seat
+  - unreached: within 5 cm of a spot the arm did not reach to put a thing down
+    (spot_unreached/1)
   - not(P): P does not hold for the spot
 
 Solutions are `[X, Y, Z]` with Z the height of the surface the thing is put on; they
@@ -438,6 +440,9 @@ location_holds([X, Y|_], in_a_cover) :-
     catch(cover_location(Seat, class(Class), [CX, CY, _]), error(_, _), fail),
     (X - CX)**2 + (Y - CY)**2 < 0.15**2,
     !.
+location_holds([X, Y|_], unreached) :-
+    !,
+    spot_unreached_near(X, Y).
 location_holds(Point, not(P)) :-
     !,
     \+ location_holds(Point, P).

@@ -37,6 +37,7 @@ tellable(closing_done(_)).
 tellable(standing_pose_rejected(_)).
 tellable(entity_out_of_reach(_)).
 tellable(entity_beyond_reach(_)).
+tellable(spot_unreached(_)).
 
 :- dynamic taken_by_/2.        % Object, the designator whose plan picked it up
 
@@ -87,6 +88,8 @@ tell_fact(entity_out_of_reach(Entity0)) :-
     ->  object_unreached(Object, grip)
     ;   true
     ).
+tell_fact(spot_unreached(Point)) :-
+    spot_unreached(Point).
 tell_fact(entity_beyond_reach(Entity0)) :-
     designator_id(Entity0, Entity),
     (   designator_reference(Entity, Object)

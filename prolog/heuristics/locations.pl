@@ -82,11 +82,13 @@ location_litter(Location, Entity, Thing) :-
 %
 %   The entity is held with Hand, and Spot (a location designator) is a free spot for
 %   it on the surface Location is on, nearest the robot and away from every cover's
-%   spots (there it would be another person's, and litter another spot): where it
-%   waits while both hands clear Location.  Fails when the entity is not in a hand or
+%   spots (there it would be another person's, and litter another spot) and from the
+%   spots the arm did not reach before (spot_unreached/1): where it waits while both
+%   hands clear Location.  Fails when the entity is not in a hand or
 %   Location names no surface.
 
-parking_spot(Location, Entity, Hand, some(location, [on(Surface), for(Object), not(in_a_cover)])) :-
+parking_spot(Location, Entity, Hand,
+             some(location, [on(Surface), for(Object), not(in_a_cover), not(unreached)])) :-
     atom(Entity),
     designator_reference(Entity, Object),
     held_with(Object, Hand),

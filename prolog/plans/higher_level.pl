@@ -171,9 +171,12 @@ plans:plan(entity_put_down(Entity, Location, Hand),
           recover: [navigation_blocked, location_unreachable],
           recovery: [ recovery(navigation_blocked, 2, retry(seq([achieve(robot_backed_off(0.15))]))),
                       % the arm does not reach the spot from where the robot stands: the
-                      % plan that carries the entity chooses again, and not this pose
+                      % plan that carries the entity chooses again, and not this pose; a
+                      % spot that any free one would do for (where a held thing waits)
+                      % not this spot either
                       recovery(location_unreachable, 1,
                                propagate(seq([ tell(standing_pose_rejected(Pose)),
+                                               tell(spot_unreached(Point)),
                                                achieve(entity_carried(Entity, Hand)) ]))) ],
           description: "Put the held entity down at a free spot of the location."
         }).

@@ -97,13 +97,29 @@ test(put_down_stands_elsewhere_after_an_unreachable_spot, [true(D > 0.1)]) :-
     kb_reset,
     failure(location_unreachable, F),
     recovery_decision(entity_put_down(desig_1, desig_2, right), F, 1,
-                      propagate(seq([tell(standing_pose_rejected(_)),
+                      propagate(seq([tell(standing_pose_rejected(_)), tell(spot_unreached(_)),
                                      achieve(entity_carried(desig_1, right))]))),
     standing_pose_heuristics:put_down_standing_pose([2.5, 0.91, 0.74], right, Pose1),
     format(string(Fact), "~k", [standing_pose_rejected(Pose1)]),
     executive_tell(Fact, ok),
     standing_pose_heuristics:put_down_standing_pose([2.5, 0.91, 0.74], right, Pose2),
     Pose1 = [X1, Y1|_], Pose2 = [X2, Y2|_],
+    D is sqrt((X1 - X2)**2 + (Y1 - Y2)**2),
+    executive:executive_reset.
+
+% A spot any free one would do for (where a held thing waits beside a littered spot):
+% after the arm did not reach it, the designator takes another; one asked for without
+% not(unreached) keeps it.
+test(waiting_spot_other_than_an_unreached_one, [true(D > 0.05)]) :-
+    kb_reset,
+    Waiting = [on(table), not(in_a_cover), not(unreached)],
+    locations:location_solution(Waiting, P1),
+    format(string(Fact), "~k", [spot_unreached(P1)]),
+    executive_tell(Fact, ok),
+    locations:location_solution(Waiting, P2),
+    locations:location_solution([on(table), not(in_a_cover)], P3),
+    assertion(P3 == P1),
+    P1 = [X1, Y1|_], P2 = [X2, Y2|_],
     D is sqrt((X1 - X2)**2 + (Y1 - Y2)**2),
     executive:executive_reset.
 

@@ -274,4 +274,17 @@ unload_fixture(Name) :-
     fixture_file(Name, Path),
     unload_file(Path).
 
+% The plan as it will run is the one of a run's start: a hand believed full now (both
+% hands' trips would not apply) changes neither it nor the beliefs.
+test(plan_as_it_will_run_from_a_fresh_start, [true(Held-Trips == cup_1-2)]) :-
+    fresh,
+    beliefs:belief_percepts([_{type: cup, pose: [4.3, 3.7, 0.95, 0.0],
+                               properties: _{colour: red}, name: none}], 1.0, [Cup]),
+    beliefs:belief_holding(right, Cup),
+    executive_plan_transformed("set_the_table([alice])", "default", Dict),
+    beliefs:hand_holding(right, Held),
+    get_dict(plan, Dict, Plan),
+    aggregate_all(count, sub_string(Plan, _, _, _, "try_in_order("), Trips),
+    fresh.
+
 :- end_tests(transformations).
