@@ -182,7 +182,8 @@ test(a_hand_withdraws_up_or_back_towards_the_robot,
     designator_bind(Entity, Spoon),
     heuristics:retreat_positions(right, Entity, [[X1, Y1, Z1], [X2, Y2, Z2]], _),
     (   abs(X1 - 2.24) + abs(Y1 - 3.68) < 1e-6, Z1 > 0.95 -> C1 = up ; C1 = not_up ),
-    (   Y2 < 3.68 - 0.05, Z2 > 0.95, Z2 < Z1 -> C2 = back_and_up ; C2 = not_back ),
+    (   abs(X2 - 2.24) < 1e-6, Y2 < 3.68 - 0.05, Z2 > 0.95, Z2 < Z1
+    ->  C2 = back_and_up ; C2 = not_back ),
     Checks = [C1, C2].
 
 % A pot held close in front of the robot, to be poured into the colander on the worktop:
