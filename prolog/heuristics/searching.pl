@@ -13,6 +13,7 @@
 :- use_module('../articulations', [articulation_target/3, articulation_working_pose/3]).
 :- use_module('../beliefs', [robot_base_pose/1, object_location/2]).
 :- use_module('../ontology', [subclass_of/2]).
+:- use_module('../geometry', [geometric_property/2]).
 :- use_module(core, [robot_parameter/2, hypot/3, working_side/4, world_point/3]).
 
 /** <module> Heuristics of searching: where to look, from where, and how to aim the camera
@@ -78,18 +79,38 @@ camera_angles_towards([X, Y, Z], Pan, Tilt) :-
 %!  view_pose(+Place, -Pose, -Tilt) is det.
 %
 %   Where to stand to look at a place, and the camera tilt (positive looks down):
-%   in front of furniture, or at the side of the table nearest the robot.
+%   in front of furniture, or at the side of the table nearest the robot.  Where the
+%   geometry oracle finds the base does not fit there (an obstacle on the floor, a door
+%   open in front of it), the first that fits of the poses beside it along the face and
+%   a step further back; the usual one where none does.
 
-view_pose(Place, [X, Y, Yaw], Tilt) :-
+view_pose(Place, Pose, Tilt) :-
     view_target(Place, [TX, TY, TZ]),
     view_direction(Place, [TX, TY], A),
     view_distance(Place, A, Dist),
-    X is TX + cos(A)*Dist,
-    Y is TY + sin(A)*Dist,
-    Yaw is A + pi,
+    (   view_shift(Along, Back),
+        view_pose_at([TX, TY], A, Dist, Along, Back, Pose0),
+        Pose0 = [X0, Y0, _],
+        geometric_property(base_pose_free(X0, Y0), Free),
+        Free \== false
+    ->  Pose = Pose0
+    ;   Along = 0.0, Back = 0.0,
+        view_pose_at([TX, TY], A, Dist, Along, Back, Pose)
+    ),
     robot_parameter(camera_height, CH),
     robot_parameter(camera_behind_centre, CB),
-    Tilt is atan2(CH - TZ, Dist + CB).
+    hypot(Dist + Back, Along, D),
+    Tilt is atan2(CH - TZ, D + CB).
+
+% Sideways along the face (m, to the left of the view), and further back from it.
+view_shift(Along, Back) :-
+    member(Back, [0.0, 0.2]),
+    member(Along, [0.0, 0.15, -0.15, 0.3, -0.3]).
+
+view_pose_at([TX, TY], A, Dist, Along, Back, [X, Y, Yaw]) :-
+    X is TX + cos(A)*(Dist + Back) + sin(A)*Along,
+    Y is TY + sin(A)*(Dist + Back) - cos(A)*Along,
+    Yaw is A + pi.
 
 %!  view_pans(+Place, -Pans) is det.
 %

@@ -44,6 +44,30 @@ test(a_wide_place_is_looked_over_in_views, true(Pans-Narrow == [Left, Right]-[0.
     heuristics:view_pans(cupboard, Narrow),
     Pans = [Left, Right].
 
+% The view pose of a place where the base does not fit (an obstacle on the floor there):
+% one beside it along the face, looking the same way; the usual one where none fits.
+test(a_place_is_looked_at_from_beside_an_obstacle,
+     [ cleanup(geometry_disconnect),
+       true(Checks == [usual_where_free, beside, same_heading, usual_where_none_fits]) ]) :-
+    heuristics:view_pose(open_shelf, [X0, Y0, Yaw0], _),
+    geometry_disconnect,
+    heuristics:view_pose(open_shelf, Unknown, _),
+    ( Unknown == [X0, Y0, Yaw0] -> C0 = usual_where_free ; C0 = moved ),
+    format(atom(Blocked), "lambda x, y: (x - ~w)**2 + (y - ~w)**2 > 0.25**2", [X0, Y0]),
+    py_call(builtins:eval(Blocked, py{}), Free),
+    py_call(types:'SimpleNamespace'(base_pose_free=Free), Oracle),
+    geometry_connect(Oracle),
+    heuristics:view_pose(open_shelf, [X1, Y1, Yaw1], _),
+    (   (X1 - X0)**2 + (Y1 - Y0)**2 > 0.25**2, abs((X1 - X0)*cos(Yaw0) + (Y1 - Y0)*sin(Yaw0)) < 1e-6
+    ->  C1 = beside ; C1 = not_beside ),
+    ( abs(Yaw1 - Yaw0) < 1e-9 -> C2 = same_heading ; C2 = turned ),
+    py_call(builtins:eval("lambda x, y: False", py{}), None),
+    py_call(types:'SimpleNamespace'(base_pose_free=None), Nowhere),
+    geometry_connect(Nowhere),
+    heuristics:view_pose(open_shelf, P3, _),
+    ( P3 == [X0, Y0, Yaw0] -> C3 = usual_where_none_fits ; C3 = moved ),
+    Checks = [C0, C1, C2, C3].
+
 test(no_search_behind_a_door_the_robot_cannot_open,
      true(Places == [cupboard, open_shelf, table, worktop, drawer, drawer_2, plate_shelf])) :-
     heuristics:designator_id(some(entity, [type(cup)]), D),

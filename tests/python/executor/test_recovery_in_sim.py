@@ -72,3 +72,20 @@ def test_a_littered_cover_spot_is_cleared_and_the_cover_laid(kb):
         assert open_containers(sim) == [] and held_things(sim) == []
     finally:
         sim.close()
+
+
+def test_a_place_is_looked_at_from_beside_an_obstacle_in_front_of_it(kb):
+    """A box left on the floor where the robot stands to look over the open shelf: it
+    looks from beside the box instead, facing the shelf as it would have."""
+    blocked = {"probability": 1.0, "positions": [[3.5, 2.1]]}
+    sim = Sim(seed=0, faults=FaultProfile.none().with_overrides(blocked_passage=blocked))
+    try:
+        result = Executive(sim, kb, Trace()).run("place_inspected(open_shelf)", 0, time_limit=200)
+        x, y, yaw = sim.robot.base_pose()
+    finally:
+        sim.close()
+    assert [f["kind"] for f in result.injected_faults] == ["blocked_passage"]
+    assert result.success, result.failure
+    usual = kb.once("heuristics:view_pose(open_shelf, [X, Y, Yaw], _)")
+    assert math.hypot(x - usual["X"], y - usual["Y"]) > 0.1
+    assert abs(math.remainder(yaw - usual["Yaw"], 2 * math.pi)) < 0.05
