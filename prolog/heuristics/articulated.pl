@@ -25,7 +25,7 @@
                                   furniture_local/5]).
 :- use_module('../beliefs', [belief_now/1, robot_base_pose/1]).
 :- use_module(navigation, [floor_free/2]).
-:- use_module(core, [robot_parameter/2, throw_failure/2, empty_hand/1]).
+:- use_module(core, [robot_parameter/2, throw_failure/2, empty_hand/1, base_free/2]).
 
 /** <module> Heuristics of opening and closing doors and drawers
 
@@ -227,10 +227,6 @@ base_free(clear, X, Y) :-
     base_free(X, Y).
 base_free(any, X, Y) :-
     base_free(X, Y).
-
-base_free(X, Y) :-
-    geometric_property(base_pose_free(X, Y), Answer),
-    Answer \== false.
 
 handle_within_reach(Part, Pose) :-
     (   hinge(Part, left) -> Hand = left ; Hand = right ),

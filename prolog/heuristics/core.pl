@@ -7,6 +7,7 @@
             hand_position/2,            % +Hand, -Position
             carry_speed/2,              % +Hand, -Speed
             backed_off_pose/2,          % +Distance, -Pose
+            base_free/2,                % +X, +Y
             hypot/3,                    % +DX, +DY, -D
             opening_velocity/2,         % +Hand, -Velocity
             closing_velocity/2,         % +Entity, -Velocity
@@ -186,12 +187,20 @@ backed_off_pose(Distance, [X, Y, Yaw]) :-
     (   member(Side, [0.0, 0.05, -0.05, 0.1, -0.1]),
         X is BX - Side*sin(Yaw),
         Y is BY + Side*cos(Yaw),
-        geometric_property(base_pose_free(X, Y), Free),
-        Free \== false
+        base_free(X, Y)
     ->  true
     ;   X = BX,
         Y = BY
     ).
+
+%!  base_free(+X, +Y) is semidet.
+%
+%   The base may stand at X, Y: the geometry oracle does not find its footprint in
+%   furniture or an obstacle there (no oracle: it may).
+
+base_free(X, Y) :-
+    geometric_property(base_pose_free(X, Y), Answer),
+    Answer \== false.
 
 %!  hypot(+DX, +DY, -D) is det.
 %

@@ -13,8 +13,7 @@
 :- use_module('../articulations', [articulation_target/3, articulation_working_pose/3]).
 :- use_module('../beliefs', [robot_base_pose/1, object_location/2]).
 :- use_module('../ontology', [subclass_of/2]).
-:- use_module('../geometry', [geometric_property/2]).
-:- use_module(core, [robot_parameter/2, hypot/3, working_side/4, world_point/3]).
+:- use_module(core, [robot_parameter/2, hypot/3, working_side/4, world_point/3, base_free/2]).
 
 /** <module> Heuristics of searching: where to look, from where, and how to aim the camera
 
@@ -91,8 +90,7 @@ view_pose(Place, Pose, Tilt) :-
     (   view_shift(Along, Back),
         view_pose_at([TX, TY], A, Dist, Along, Back, Pose0),
         Pose0 = [X0, Y0, _],
-        geometric_property(base_pose_free(X0, Y0), Free),
-        Free \== false
+        base_free(X0, Y0)
     ->  Pose = Pose0
     ;   Along = 0.0, Back = 0.0,
         view_pose_at([TX, TY], A, Dist, Along, Back, Pose)

@@ -17,7 +17,7 @@
 :- use_module('../geometry', [geometric_property/2]).
 :- use_module(core, [robot_parameter/2, throw_failure/2, hypot/3, entity_object/2, held_with/2,
                      entity_container/2, container_open_or_none/1, furniture_at_point/2,
-                     working_side/4]).
+                     working_side/4, base_free/2]).
 :- use_module(memory, [standing_pose_rejected_near/2]).
 :- use_module(grasping, [drop_reachable_from/4]).
 :- use_module(navigation, [floor_free/2]).
@@ -159,8 +159,7 @@ along_face([X0, Y0, Yaw], Along, Scene, Floor, [X, Y, Yaw]) :-
     (   Floor == clear -> floor_free(X, Y) ; true ),
     (   Scene == opened
     ->  true
-    ;   geometric_property(base_pose_free(X, Y), Free),
-        Free \== false
+    ;   base_free(X, Y)
     ).
 
 %   The door of a closed container that holds the entity will be opened before the grip.
@@ -300,8 +299,7 @@ free_standing_pose([X, Y, _], [NX, NY], [FX, FY], Free) :-
         FY is Y + NX*Along + NY*Back,
         \+ standing_pose_rejected_near(FX, FY),
         (   Floor == clear -> floor_free(FX, FY) ; true ),
-        geometric_property(base_pose_free(FX, FY), Answer),
-        Answer \== false
+        base_free(FX, FY)
     ->  Free = true
     ;   FX = X, FY = Y, Free = false
     ).
