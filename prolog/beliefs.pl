@@ -46,6 +46,7 @@
 :- use_module(beliefs/parts, [part_states_reset/0]).
 :- use_module(beliefs/reports, [reports_reset/0]).
 :- use_module(beliefs/spots, [spot_beliefs_reset/0]).
+:- use_module(beliefs/reach_marks, [reach_marks_reset/0]).
 :- reexport(beliefs/janus_values, [janus_value/2]).
 :- reexport(beliefs/clock, [belief_now/1]).
 :- reexport(beliefs/robot,
@@ -54,13 +55,14 @@
             [ believed_object/1, believed_instance/2, must_be_object/1, object_type/2,
               object_pose/2, object_seen_at/2, object_location/2, object_place/2,
               objects_at/2,
-              object_moved/1, object_moved_at/2, object_stale/1, object_unreached/1,
-              object_unreached/2, object_beyond_reach/1,
-              object_out_of_reach/1, hand_holding/2,
+              object_moved/1, object_moved_at/2, object_stale/1, hand_holding/2,
               hand_free/1, belief_holding/2, belief_released/1, object_placed/3,
               objects_expected/2, objects_unseen/1
             ]).
 :- reexport(beliefs/parts, [part_state/3, container_open/1]).
+:- reexport(beliefs/reach_marks,
+            [ object_unreached/1, object_unreached/2, object_beyond_reach/1,
+              object_out_of_reach/1 ]).
 :- reexport(beliefs/spots, [spot_unreached/1, spot_unreached_near/2]).
 :- reexport(beliefs/percepts, [belief_percepts/3, belief_frame/3]).
 :- reexport(beliefs/reports,
@@ -88,7 +90,9 @@ asserted, so clause counts (and SWI-Prolog's JIT indexes) stay stable tick after
 This module re-exports the predicates of the modules that do the work:
 beliefs/percepts.pl (data association), beliefs/objects.pl (objects and what the hands
 hold), beliefs/parts.pl (doors and drawers), beliefs/robot.pl (robot state),
-beliefs/reports.pl (failures and goal outcomes), beliefs/clock.pl (the latest time)
+beliefs/reach_marks.pl (things the hands failed to get), beliefs/spots.pl (spots the
+arm did not reach), beliefs/reports.pl (failures and goal outcomes), beliefs/clock.pl
+(the latest time)
 and beliefs/janus_values.pl (Python values).  It imports robot_state_/2, the store of
 the robot state, so that its clause count can be watched as `beliefs:robot_state_/2`.
 
@@ -113,5 +117,6 @@ beliefs_reset :-
     belief_clock_reset,
     reports_reset,
     spot_beliefs_reset,
+    reach_marks_reset,
     garbage_collect_clauses.            % drop the erased clauses from the indexes now
 :- det(beliefs_reset/0).

@@ -11,10 +11,7 @@
             object_moved/1,             % +Object
             object_moved_at/2,          % ?Object, ?Time
             object_stale/1,             % +Object
-            object_out_of_reach/1,      % ?Object
-            object_unreached/1,         % +Object
-            object_unreached/2,         % +Object, +How
-            object_beyond_reach/1,      % ?Object
+            object_stored_position/2,   % ?Object, -[X, Y, Z]
             hand_holding/2,             % ?Hand, ?Object
             hand_free/1,                % ?Hand
             belief_holding/2,           % +Hand, +Object
@@ -67,7 +64,6 @@ looks at the neighbourhood of a percept only.  An object in a hand moves with it
     moved_/2,                       % Object, Time
     unseen_/2,                      % Object, Frames its place was seen empty in a row
     fallen_/1,                      % Object, once seen on the floor
-    unreached_/5,                   % Object, X, Y, Z where the hands failed to get it, how
     holding_/3.                     % Hand, Object, Grip
 
 :- multifile
@@ -497,61 +493,13 @@ object_stale(Object) :-
     belief_(Object, _, _, _, _, _, Seen),
     Seen =< Moved.
 
-%!  object_unreached(+Object) is det.
+%!  object_stored_position(?Object, -Position) is nondet.
 %
-%   A failure says the hands could not get Object where it is believed now (no grip
-%   trajectory, no standing pose, the arm stopped short): it is out of reach until it
-%   is believed elsewhere.
-%
-%   @error existence_error(object, Object) if Object is not believed.
+%   The position [X, Y, Z] stored for Object: where it was last seen or put, also while
+%   a hand holds it (object_pose/2 gives where the hand has taken it).
 
-object_unreached(Object) :-
-    object_unreached(Object, grip).
-:- det(object_unreached/1).
-
-%!  object_unreached(+Object, +How) is det.
-%
-%   As object_unreached/1, saying how the hands failed: `grip` (the fingers did not
-%   hold it: a wet gripper, a blocked finger) or `reach` (no trajectory, no standing
-%   pose reached it where it is believed; see object_beyond_reach/1).
-%
-%   @error existence_error(object, Object) if Object is not believed;
-%          domain_error(unreached_how, How) unless How is grip or reach.
-
-object_unreached(Object, How) :-
-    must_be_object(Object),
-    (   memberchk(How, [grip, reach]) -> true ; domain_error(unreached_how, How) ),
-    belief_(Object, _, X, Y, Z, _, _),
-    retractall(unreached_(Object, _, _, _, _)),
-    assertz(unreached_(Object, X, Y, Z, How)).
-:- det(object_unreached/2).
-
-%!  object_out_of_reach(?Object) is nondet.
-%
-%   The hands failed to get Object (object_unreached/1), and it is believed within
-%   out_of_reach_radius/1 of where it was then.
-
-object_out_of_reach(Object) :-
-    unreached_(Object, X0, Y0, Z0, _),
-    belief_(Object, _, X, Y, Z, _, _),
-    out_of_reach_radius(R),
-    (X - X0)**2 + (Y - Y0)**2 + (Z - Z0)**2 =< R*R.
-
-%!  object_beyond_reach(?Object) is nondet.
-%
-%   Object is out of reach (object_out_of_reach/1) because no trajectory reached it
-%   where it is believed, not because the fingers failed to hold it.
-
-object_beyond_reach(Object) :-
-    unreached_(Object, _, _, _, reach),
-    object_out_of_reach(Object).
-
-%!  out_of_reach_radius(-Metres) is det.
-%
-%   A thing that failed to be got and is believed no further than this from where it
-%   was is still out of reach.
-
-out_of_reach_radius(0.03).
+object_stored_position(Object, [X, Y, Z]) :-
+    belief_(Object, _, X, Y, Z, _, _).
 
 % ---------------------------------------------------------------- hands
 
@@ -654,6 +602,6 @@ object_beliefs_reset :-
             [ belief_(_, _, _, _, _, _, _), belief_property_(_, _, _),
               class_member_(_, _), cell_(_, _), place_(_, _), at_member_(_, _),
               name_counter_(_, _), moved_(_, _), unseen_(_, _), fallen_(_),
-              unreached_(_, _, _, _, _), holding_(_, _, _)
+              holding_(_, _, _)
             ]).
 :- det(object_beliefs_reset/0).
