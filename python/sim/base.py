@@ -11,6 +11,7 @@ The controllers drive the robot through `Chassis`, what they need of it (robot.R
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from typing import Any, Protocol
 
 import numpy as np
@@ -26,6 +27,7 @@ ACCELERATION = 0.8
 ANGULAR_ACCELERATION = 2.0
 CHECK_EVERY = 6
 ESCAPE_DISTANCE = 0.3   # m a drive may push a loose thing it touched at its start
+ESCAPE_DEEPER = 0.003   # m deeper than at its start a drive may press into furniture it touched then
 SKIRT_HEIGHT = 0.03     # m: a loose thing on the floor lower than this the base's skirt pushes aside
 REACH_MARGIN = 0.04     # m kept beyond an arm held out, from what stands as tall as it
 REACH_HEIGHT_MARGIN = 0.05  # m: furniture this much below an arm held out counts as meeting it
@@ -78,19 +80,22 @@ class BaseController:
         self.robot = robot
         self.steps = 0
 
-    def blocked_by(self, ignore: frozenset[int] = frozenset()) -> tuple[int | None, bool]:
+    def blocked_by(self, ignore: Mapping[int, float] | None = None) -> tuple[int | None, bool]:
         """A body the robot runs into: (body, hit by an arm rather than the base).
 
         Anything but the floor, what the hands hold and the bodies in `ignore` counts: an
         arm sweeping into a cup stops the base as surely as one sweeping into a cupboard.
-        A flat loose thing on the floor (a fallen knife, a plate), lower than the base's
-        skirt, does not: the base pushes it aside as it drives.
+        `ignore` maps a body to the deepest contact (a signed distance) that does not
+        count with it: -inf for a loose thing that may be pushed aside. A flat loose
+        thing on the floor (a fallen knife, a plate), lower than the base's skirt, does
+        not count either: the base pushes it aside as it drives.
         """
         robot = self.robot
+        ignore = ignore or {}
         for c in contact_points(robot.client, robot.model.body):
             body, link, depth = c.body_b, c.link_a, c.distance
-            if body in (robot.model.body, robot.floor) or body in robot.hands_held() or body in ignore \
-                    or depth > -0.004:
+            if body in (robot.model.body, robot.floor) or body in robot.hands_held() \
+                    or depth > -0.004 or depth >= ignore.get(body, math.inf):
                 continue
             if link == -1 and self._under_skirt(body):
                 continue
@@ -103,12 +108,21 @@ class BaseController:
             return False
         return p.getAABB(body, physicsClientId=robot.client)[1][2] < SKIRT_HEIGHT
 
-    def loose_bodies_touched(self) -> frozenset[int]:
-        """The loose things (not furniture, not obstacles) the robot touches now."""
+    def touched_now(self) -> dict[int, float]:
+        """What the robot touches now, each body with the contact a drive away from it may
+        still have: any with a loose thing (not furniture, not an obstacle), which it may
+        push aside; with furniture or an obstacle, none deeper than now by ESCAPE_DEEPER."""
         robot = self.robot
-        return frozenset(c.body_b for c in contact_points(robot.client, robot.model.body)
-                         if c.body_b not in (robot.model.body, robot.floor) and c.body_b not in robot.static_bodies
-                         and c.body_b not in robot.obstacles)
+        touched: dict[int, float] = {}
+        for c in contact_points(robot.client, robot.model.body):
+            body = c.body_b
+            if body in (robot.model.body, robot.floor):
+                continue
+            if body not in robot.static_bodies and body not in robot.obstacles:
+                touched[body] = -math.inf
+            elif touched.get(body, 0.0) > -math.inf:
+                touched[body] = min(touched.get(body, 0.0), c.distance - ESCAPE_DEEPER)
+        return touched
 
 
 class BaseTurn(BaseController):
@@ -164,9 +178,11 @@ class BaseNavigate(BaseController):
         self.travelled = 0.0
         self.replanned = False
         self.finished = False
-        # A loose thing the base already touches (a cup fallen against it) does not stop
-        # it driving away: for its first ESCAPE_DISTANCE it may push that thing aside.
-        self.touched_at_start = self.loose_bodies_touched()
+        # What the robot already touches does not stop it driving away: for its first
+        # ESCAPE_DISTANCE it may push aside a loose thing it touches (a cup fallen
+        # against it), and leave furniture an arm or the base was stopped against, as
+        # long as it does not press deeper into it (touched_now).
+        self.touched_at_start = self.touched_now()
         self.path = self._plan(set())
 
     def _plan(self, extra: set[int]) -> list[tuple[float, float]]:
@@ -255,7 +271,7 @@ class BaseNavigate(BaseController):
         return False
 
     def _check_contacts(self, x: float, y: float, yaw: float) -> None:
-        body, arm_contact = self.blocked_by(self.touched_at_start if self.travelled < ESCAPE_DISTANCE else frozenset())
+        body, arm_contact = self.blocked_by(self.touched_at_start if self.travelled < ESCAPE_DISTANCE else None)
         if body is None:
             return
         robot = self.robot
