@@ -47,6 +47,7 @@
               two_hand_lift/3,            % +Entity, -Path, -Grasps
               retract_points/5,           % +Entity, +Hand, -Out, -Carry, -Grasp
               carry_point/4,              % +Entity, +Hand, -Carry, -Grasp
+              carry_point_wide/3,         % +Hand, +Carry, -Wide
               withdraw_distance/3,        % +Hand, +Out, -Distance
               raised_point/3,             % +Hand, +Rise, -Point
               two_hand_retreat/4,         % +Entity, -Left, -Right, -Grasps

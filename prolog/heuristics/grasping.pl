@@ -7,6 +7,7 @@
             two_hand_lift/3,            % +Entity, -Path, -Grasps
             retract_points/5,           % +Entity, +Hand, -Out, -Carry, -Grasp
             carry_point/4,              % +Entity, +Hand, -Carry, -Grasp
+            carry_point_wide/3,         % +Hand, +Carry, -Wide
             withdraw_distance/3,        % +Hand, +Out, -Distance
             raised_point/3,             % +Hand, +Rise, -Point
             two_hand_retreat/4,         % +Entity, -Left, -Right, -Grasps
@@ -363,6 +364,21 @@ carry_point(Entity, Hand, [CX, CY, CZ], Grasp) :-
     CX is BX + Forward*cos(BYaw) - Side*sin(BYaw),
     CY is BY + Forward*sin(BYaw) + Side*cos(BYaw),
     CZ = 0.95.
+
+%!  carry_point_wide(+Hand, +Carry, -Wide) is det.
+%
+%   The carry pose Carry moved 0.1 m further out to the hand's side.  The
+%   carry pose is worked out from where the beliefs have the held thing in the hand; a
+%   thing that turned in the fingers as they closed (a plate gripped off its rim's
+%   middle) sits nearer the body than that, and beside the robot its rim would reach
+%   into the robot's own torso, so that the arm finds no pose there.  Held further out,
+%   it clears the torso.
+
+carry_point_wide(Hand, [X, Y, Z], [WX, WY, Z]) :-
+    robot_base_pose([_, _, Yaw]),
+    (   Hand == left -> Out = 0.1 ; Out = -0.1 ),
+    WX is X - Out*sin(Yaw),
+    WY is Y + Out*cos(Yaw).
 
 %!  raised_point(+Hand, +Rise, -Point) is det.
 %

@@ -176,7 +176,7 @@ plans:plan(entity_withdrawn_straight(Entity, Hand),
           inputs: [entity-Entity, hand-Hand],
           heuristics: [one_hand(Hand), retract_points(Entity, Hand, Out, Carry, Grasp)],
           subgoals: seq([ achieve(hand_at_pose_via(Hand, Out, Grasp, [])),
-                          achieve(hand_at_pose(Hand, Carry, Grasp)) ]),
+                          achieve(hand_at_carry_pose(Hand, Carry, Grasp)) ]),
           description: "Draw the held entity straight back until it is out of the furniture, then take it to the carry pose on a planned path."
         }).
 
@@ -185,7 +185,7 @@ plans:plan(entity_withdrawn_planned(Entity, Hand),
           inputs: [entity-Entity, hand-Hand],
           heuristics: [one_hand(Hand), retract_points(Entity, Hand, Out, Carry, Grasp)],
           subgoals: seq([ achieve(hand_at_pose(Hand, Out, Grasp)),
-                          achieve(hand_at_pose(Hand, Carry, Grasp)) ]),
+                          achieve(hand_at_carry_pose(Hand, Carry, Grasp)) ]),
           description: "Withdraw the held entity out of the furniture on a planned path, when the straight way back is out of reach, then take it to the carry pose."
         }).
 
@@ -202,6 +202,19 @@ plans:plan(entity_withdrawn_by_base(Entity, Hand),
           description: "Back the base off with the held entity, the arm held still, until the entity is out of the furniture, then take it to the carry pose on a planned path."
         }).
 
+% The carry pose comes from where the beliefs have the held thing in the hand.  A thing
+% that turned in the fingers as they closed sits nearer the body than that, and beside
+% the robot its rim reaches into the robot's own torso: no arm pose holds it there, and
+% the hand holds it further out to its side instead.
+plans:plan(hand_at_carry_pose(Hand, Carry, Grasp),
+    plan{ level: basic_manipulation,
+          inputs: [hand-Hand, position-Carry, grasp-Grasp],
+          heuristics: [carry_point_wide(Hand, Carry, Wide)],
+          subgoals: try_in_order([ achieve(hand_at_pose(Hand, Carry, Grasp)),
+                                   achieve(hand_at_pose(Hand, Wide, Grasp)) ]),
+          description: "Take the held entity to the carry pose beside the robot on a planned path, else to one further out to the hand's side."
+        }).
+
 % Planned where the base stands when it is tried: a carry pose planned before the base
 % moved lies as far ahead of it as the base went back (and a hand held out that far
 % reaches into the furniture when the base comes near it again).
@@ -209,7 +222,7 @@ plans:plan(entity_in_carry_pose(Entity, Hand),
     plan{ level: basic_manipulation,
           inputs: [entity-Entity, hand-Hand],
           heuristics: [one_hand(Hand), carry_point(Entity, Hand, Carry, Grasp)],
-          subgoals: achieve(hand_at_pose(Hand, Carry, Grasp)),
+          subgoals: achieve(hand_at_carry_pose(Hand, Carry, Grasp)),
           description: "Take the held entity to the carry pose beside the robot where the base stands now, on a planned path."
         }).
 

@@ -191,7 +191,7 @@ plans:plan(entity_carried(Entity, Hand),
                         raised_point(Hand, 0.15, Up) ],
           subgoals: monitor(not(touching(Hand)), entity_lost,
                             seq([ achieve(hand_at_pose_via(Hand, Up, Grasp, [])),
-                                  achieve(hand_at_pose(Hand, Carry, Grasp)) ])),
+                                  achieve(hand_at_carry_pose(Hand, Carry, Grasp)) ])),
           recover: [location_unreachable],
           recovery: [ recovery(location_unreachable, 1, return) ],
           description: "Draw the held entity straight up, then take it to the carry pose beside the robot on a planned path."

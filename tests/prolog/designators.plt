@@ -466,6 +466,23 @@ test(plate_withdrawn_until_out_of_the_cupboard, true(Out-D == true-0.2)) :-
     grasping_heuristics:withdraw_distance(right, [OX, OY, OZ], D0),
     D is round(1000*D0)/1000.0.
 
+% A thing that turned in the fingers as they closed leaves no arm pose at the carry
+% pose beside the robot (its rim in the torso); the pose tried next holds it 0.1 m
+% further out to the hand's side, whichever way the robot faces, and the plan of the
+% carry tries the usual pose first.
+test(carry_pose_widened_to_the_hand_s_side, true(L-R-Tried == [4.3, 1.1, 0.95]-[4.3, 0.9, 0.95]-true)) :-
+    kitchen,
+    robot_state_update(_{time: 10.0, base: [4.0, 1.0, 0.0]}),
+    heuristics:carry_point_wide(left, [4.3, 1.0, 0.95], L0),
+    heuristics:carry_point_wide(right, [4.3, 1.0, 0.95], R0),
+    maplist([V0, V]>>(V is round(1000*V0)/1000.0), L0, L),
+    maplist([V0, V]>>(V is round(1000*V0)/1000.0), R0, R),
+    plans:plan(hand_at_carry_pose(left, [4.3, 1.0, 0.95], grasp(top, 0.0)), Slots),
+    Plan = Slots.subgoals,
+    Expected = try_in_order([ achieve(hand_at_pose(left, [4.3, 1.0, 0.95], grasp(top, 0.0))),
+                              achieve(hand_at_pose(left, _, grasp(top, 0.0))) ]),
+    (   subsumes_term(Expected, Plan) -> Tried = true ; Tried = Plan ).
+
 % The hand takes a door's handle with the yaw of a grasp of the closed front, up to a
 % door opened as far as the plans open it (1.4 rad); opened wider, it is turned on with
 % the door, so that it meets the door as at the opening angle, 12 cm before the handle.
