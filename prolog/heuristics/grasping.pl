@@ -367,12 +367,12 @@ carry_point(Entity, Hand, [CX, CY, CZ], Grasp) :-
 
 %!  carry_point_wide(+Hand, +Carry, -Wide) is det.
 %
-%   The carry pose Carry moved 0.1 m further out to the hand's side.  The
-%   carry pose is worked out from where the beliefs have the held thing in the hand; a
-%   thing that turned in the fingers as they closed (a plate gripped off its rim's
-%   middle) sits nearer the body than that, and beside the robot its rim would reach
-%   into the robot's own torso, so that the arm finds no pose there.  Held further out,
-%   it clears the torso.
+%   The carry pose Carry moved 0.1 m further out to the hand's side.  The carry pose
+%   is worked out from where the beliefs have the held thing in the hand; a thing that
+%   turned in the fingers as they closed (a plate gripped off its rim's middle) sits
+%   nearer the body than that, and beside the robot its rim would reach into the
+%   robot's own torso, so that the arm finds no pose there.  Held further out, it
+%   clears the torso.
 
 carry_point_wide(Hand, [X, Y, Z], [WX, WY, Z]) :-
     robot_base_pose([_, _, Yaw]),
