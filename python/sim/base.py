@@ -120,7 +120,7 @@ class BaseController:
                 continue
             if body not in robot.static_bodies and body not in robot.obstacles:
                 touched[body] = -math.inf
-            elif touched.get(body, 0.0) > -math.inf:
+            else:
                 touched[body] = min(touched.get(body, 0.0), c.distance - ESCAPE_DEEPER)
         return touched
 
