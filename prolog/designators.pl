@@ -210,6 +210,7 @@ property(location, at(preferred_seating_location(P, T)), [atom(P), atom(T)]).
 property(location, at(Seat), [atom(Seat)]).
 property(location, matches(entity_cover_location(E)), [entity(E)]).   % or a class
 property(location, for(E), [entity(E)]).
+property(location, clear_by(D), [distance(D)]).
 property(location, near(P), [point(P)]).
 property(location, standing_for(T), [point(T)]).
 property(location, reachable_with(H), [hand_arg(H)]).
@@ -272,6 +273,8 @@ check_value(entity(E), Prop) :-
     check_nested(E, Prop).
 check_value(atom(A), _) :-
     must_be(atom, A).
+check_value(distance(D), _) :-
+    (   number(D), D >= 0 -> true ; domain_error(non_negative_distance, D) ).
 check_value(hand(H), _) :-
     (   hand(H) -> true ; domain_error(hand, H) ).
 check_value(hand_arg(H), Prop) :-

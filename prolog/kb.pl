@@ -20,12 +20,15 @@
 :- use_module(devices).
 :- use_module(executive).
 :- use_module(goal_inputs).
+:- use_module(heuristics/memory, [heuristics_memory_reset/0]).
 
 %!  kb_reset is det.
 %
-%   Forget the beliefs and the designators of an earlier run; the semantic map and the
-%   geometry oracle stay.
+%   Forget the beliefs and the designators of an earlier run, and what the heuristics
+%   remember of it (the designators made for descriptions among it); the semantic map
+%   and the geometry oracle stay.
 
 kb_reset :-
     beliefs_reset,
-    designators_reset.
+    designators_reset,
+    heuristics_memory_reset.

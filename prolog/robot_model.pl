@@ -17,7 +17,8 @@ its heuristics plan with, instead of copies of them:
   - `camera_height`, `camera_behind_centre`: where the camera's pan joint stands above
     and behind the base's centre (m);
   - `camera_pan_limit`: the pan joint's upper limit, the same either way (rad);
-  - `camera_tilt_range`: the tilt joint's `[Lower, Upper]` limits (rad).
+  - `camera_tilt_range`: the tilt joint's `[Lower, Upper]` limits (rad);
+  - `finger_thickness`: how far a finger's pad reaches out beyond its grip face (m).
 
     ?- robot_dimension(camera_height, H).
     H = 1.45.
@@ -58,14 +59,19 @@ dimensions(DOM, [ base_radius-Radius,
                   camera_height-CameraZ,
                   camera_behind_centre-Behind,
                   camera_pan_limit-PanLimit,
-                  camera_tilt_range-[TiltLower, TiltUpper] ]) :-
+                  camera_tilt_range-[TiltLower, TiltUpper],
+                  finger_thickness-Finger ]) :-
     found(xpath(DOM, //link(@name=base_link)/collision/geometry/cylinder(@radius(number)), Radius),
           base_link/collision/cylinder),
     joint_origin(DOM, left_shoulder_pan, [_, Lateral, _]),
     joint_origin(DOM, camera_pan, [CameraX, _, CameraZ]),
     Behind is -CameraX,
     joint_limits(DOM, camera_pan, _, PanLimit),
-    joint_limits(DOM, camera_tilt, TiltLower, TiltUpper).
+    joint_limits(DOM, camera_tilt, TiltLower, TiltUpper),
+    found(xpath(DOM, //link(@name=left_finger_l)/collision/geometry/box(@size), Box),
+          left_finger_l/collision/box),
+    split_string(Box, " ", " ", [_, Thickness|_]),
+    number_string(Finger, Thickness).
 
 joint_origin(DOM, Joint, XYZ) :-
     found(xpath(DOM, //joint(@name=Joint)/origin(@xyz), Text), Joint/origin),

@@ -39,6 +39,8 @@ Properties:
     (cover_layout/3: the plate in the middle, the fork left of it, the knife right of
     it, the cup top right, ...), with a few centimetres of leeway if that spot is taken
   - for(E): the spot must have room for E (and E itself is no obstacle)
+  - clear_by(D): the spot keeps D metres more from other things than for/1 asks (room
+    for the open fingers beside what is put there)
   - near(X): cheapest is closest to X (a point, an entity, a designator)
   - standing_for(T): base poses `[X, Y, Yaw]` from which to work at T
   - reachable_with(H), visible: asked of the geometry oracle; false rejects a spot
@@ -108,7 +110,8 @@ standing_solution(Props, Target, [X, Y, Yaw]) :-
        ).
 
 placing_solution(Props, Location) :-
-    placed_entity(Props, Entity, Clearance),
+    placed_entity(Props, Entity, Clearance0),
+    (   memberchk(clear_by(D), Props) -> Clearance is Clearance0 + D ; Clearance = Clearance0 ),
     findall(Spot, candidate_spot(Props, Entity, Spot), Spots),
     (   Spots == []
     ->  domain_error(location_description, Props)

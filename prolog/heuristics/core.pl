@@ -87,6 +87,7 @@ robot_parameter(camera_height, H) :- robot_dimension(camera_height, H).
 robot_parameter(camera_behind_centre, D) :- robot_dimension(camera_behind_centre, D).
 robot_parameter(camera_pan_limit, L) :- robot_dimension(camera_pan_limit, L).  % rad either way
 robot_parameter(camera_tilt_range, R) :- robot_dimension(camera_tilt_range, R).  % rad, positive looks down
+robot_parameter(finger_thickness, T) :- robot_dimension(finger_thickness, T).
 robot_parameter(camera_clear_view_tilt, 1.0).  % rad: the floor nearer than this is hidden by the base
 robot_parameter(finger_velocity, 0.05).      % m/s
 robot_parameter(lift_height, 0.12).

@@ -16,7 +16,9 @@
                              object_type/2]).
 :- use_module('../ontology', [object_property/3]).
 :- use_module('../semantic_map', [storage_place/2]).
-:- use_module(core, [throw_failure/2, hypot/3, designator_id/2, entity_object/2, held_with/2]).
+:- use_module(core, [throw_failure/2, hypot/3, designator_id/2, entity_object/2, held_with/2,
+                      robot_parameter/2]).
+:- use_module(grasping, [release_opening/2]).
 
 /** <module> Heuristics of locations: the spot for a thing, and what is in its way
 
@@ -84,16 +86,26 @@ location_litter(Location, Entity, Thing) :-
 %   it on the surface Location is on, nearest the robot and away from every cover's
 %   spots (there it would be another person's, and litter another spot) and from the
 %   spots the arm did not reach before (spot_unreached/1): where it waits while both
-%   hands clear Location.  Fails when the entity is not in a hand or
-%   Location names no surface.
+%   hands clear Location.  The spot keeps room for the fingers that open beside the
+%   entity to let go of it and close on it again (clear_by/1: half the release opening
+%   and a finger's thickness), where the surface has such a spot.  Fails when the
+%   entity is not in a hand or Location names no surface.
 
-parking_spot(Location, Entity, Hand,
-             some(location, [on(Surface), for(Object), not(in_a_cover), not(unreached)])) :-
+parking_spot(Location, Entity, Hand, some(location, Props)) :-
     atom(Entity),
     designator_reference(Entity, Object),
     held_with(Object, Hand),
-    location_properties(Location, Props),
-    memberchk(on(Surface), Props).
+    location_properties(Location, LocationProps),
+    memberchk(on(Surface), LocationProps),
+    Props0 = [on(Surface), for(Object), not(in_a_cover), not(unreached)],
+    release_opening(Entity, Opening),
+    robot_parameter(finger_thickness, Finger),
+    Room is Opening/2 + Finger,
+    (   catch(designator_solution(some(location, [clear_by(Room)|Props0]), _),
+              plan_failure(_, _), fail)
+    ->  Props = [clear_by(Room)|Props0]
+    ;   Props = Props0
+    ).
 
 %!  litter_destination(+Thing, -Destination) is multi.
 %

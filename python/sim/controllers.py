@@ -292,7 +292,8 @@ class GripperGoal:
                 if common:
                     return self._hold(common)
             touch = hands.touch(self.hand)
-            raise GoalError("grip_failure", reason="the fingers are blocked", touch=list(touch))
+            by = sorted({self.robot.body_name(b) for pairs in hands.touched(self.hand) for b, _ in pairs})
+            raise GoalError("grip_failure", reason="the fingers are blocked", touch=list(touch), by=by)
         return False
 
     def _hold(self, common: set[tuple[int, int]]) -> bool:

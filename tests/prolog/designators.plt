@@ -430,6 +430,56 @@ test(plate_parked_beside_a_littered_cover, true(Hand-D == right-true)) :-
     ;   D = false
     ).
 
+% The parked plate is let go of and gripped again with open fingers beside its rim: the
+% spot keeps half the release opening and a finger's thickness more from the litter.
+test(parked_plate_keeps_room_for_the_fingers, true(Room-Far == true-true)) :-
+    kitchen,
+    percept(cup, [2.5, 0.91, 0.79, 0.0], _{colour: yellow, status: dirty}, Litter),
+    belief_percepts([Litter], 2.0, [Cup]),
+    designator_create(some(entity, [type(plate)]), Plate),
+    designator_bind(Plate, plate_1),
+    belief_objects:belief_holding(right, plate_1),
+    designator_create(some(location, [on(table), at(preferred_seating_location(alice, table)),
+                                      matches(entity_cover_location(plate))]), Cover),
+    heuristics:parking_spot(Cover, Plate, _, Spot0),
+    Spot0 = some(location, Props),
+    (   memberchk(clear_by(D), Props), D > 0.05 -> Room = true ; Room = false ),
+    heuristics:designator_id(Spot0, Spot),
+    location_heuristics:location_point(Spot, Plate, [X, Y, _]),
+    object_pose(Cup, [CX, CY, _, _]),
+    entities:entity_radius(plate_1, RP),
+    entities:entity_radius(Cup, RC),
+    (   sqrt((X - CX)**2 + (Y - CY)**2) >= RP + RC + D - 1e-6 -> Far = true ; Far = false ).
+
+test(clear_by_keeps_a_spot_further_from_litter, true(Near-Far == true-true)) :-
+    kitchen,
+    percept(glass, [2.5, 1.1, 0.80, 0.0], _{}, G),
+    belief_percepts([G], 2.0, [Glass]),
+    entities:entity_radius(cup_1, RC),
+    entities:entity_radius(Glass, RG),
+    designator_solution(some(location, [on(table), near([2.5, 1.1]), for(cup_1)]), [X1, Y1, _]), !,
+    designator_solution(some(location, [on(table), near([2.5, 1.1]), for(cup_1), clear_by(0.1)]),
+                        [X2, Y2, _]), !,
+    D1 is sqrt((X1 - 2.5)**2 + (Y1 - 1.1)**2),
+    D2 is sqrt((X2 - 2.5)**2 + (Y2 - 1.1)**2),
+    (   D1 < RC + RG + 0.1 -> Near = true ; Near = false ),
+    (   D2 >= RC + RG + 0.1 -> Far = true ; Far = false ).
+
+test(clear_by_must_be_a_distance, throws(error(domain_error(non_negative_distance, -1), _))) :-
+    kitchen,
+    designator_solution(some(location, [on(table), for(cup_1), clear_by(-1)]), _).
+
+% Fingers let go of a pinched plate opening no wider than they went down to its rim; a
+% cup held round its body they open 2 cm wider than it.
+test(release_opening_of_a_pinched_and_a_wrapped_thing, true(P-C == 0.09-0.1)) :-
+    kitchen,
+    designator_create(some(entity, [type(plate)]), Plate),
+    designator_bind(Plate, plate_1),
+    designator_create(some(entity, [type(cup)]), Cup),
+    designator_bind(Cup, cup_1),
+    heuristics:release_opening(Plate, P0), P is round(P0*1000)/1000,
+    heuristics:release_opening(Cup, C0), C is round(C0*1000)/1000.
+
 % Where no pose in front of a spot lets the base stand (rejected here, as an open
 % drawer in front of the counter blocks them), the plate goes down at a spot of the
 % same surface whose pose is free.
