@@ -575,19 +575,11 @@ retreat_positions(Hand, Entity, Positions, Grasp) :-
 %!  release_opening(+Entity, -Opening) is det.
 %
 %   How wide to open the fingers to let go: 2 cm wider than the entity, at most 12 cm.
-%   A thing pinched at its rim or its handle (a plate, a fork) is let go of with the
-%   fingers no wider than they went down to it (grip_opening/2): what is between them is
-%   thinner than that, and wider fingers would reach out to what stands beside it.
 
 release_opening(Entity, Opening) :-
     entity_object(Entity, Object),
     (   object_property(Object, size, [SX, SY|_]) -> W is min(SX, SY) ; W = 0.07 ),
-    Opening0 is min(0.12, W + 0.02),
-    (   object_property(Object, grasp, pinch)
-    ->  grip_opening(Entity, Grip),
-        Opening is min(Opening0, Grip)
-    ;   Opening = Opening0
-    ).
+    Opening is min(0.12, W + 0.02).
 
 %!  grip_opening(+Entity, -Opening) is det.
 %

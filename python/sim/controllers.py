@@ -17,6 +17,7 @@ import numpy as np
 from .arm import IDLE, ArmKinematics, ArmMotion, drive_arm, grasp_orientation, hand_yaw
 from .goals import GoalError
 from .gripper import Hands
+from .contacts import contact_points
 from .robot_model import RobotModel
 from .values import CameraState, Pose2D
 
@@ -171,7 +172,8 @@ class ArmGoal:
             if grasp is not None and grasp.articulated:
                 raise GoalError("container_stuck", reason="the door or drawer does not follow the hand",
                                 part=robot.body_name(grasp.body))
-            raise GoalError("location_unreachable", reason="the arm is blocked", lag=error)
+            raise GoalError("location_unreachable", reason="the arm is blocked", lag=error,
+                            by=arm_blockers(robot, self.arm))
         if last:
             self.motion.settle += dt
             if error < self.settle_tolerance:
@@ -354,3 +356,13 @@ class DryGoal:
 
     def result(self) -> dict[str, Any]:
         return {"hand": self.hand, "wet": self.robot.hands.wet[self.hand]}
+
+
+def arm_blockers(robot: Manipulator, arm: str) -> list[str]:
+    """The names of what the links and fingers of one arm touch now (the robot itself
+    where one arm runs into the other or into the body)."""
+    model = robot.model
+    links = {*model.arms[arm].joints, *model.arms[arm].fingers}
+    held = robot.hands.held_body(arm)
+    return sorted({robot.body_name(c.body_b) for c in contact_points(model.client, model.body)
+                   if c.link_a in links and c.body_b != held})

@@ -469,17 +469,6 @@ test(clear_by_must_be_a_distance, throws(error(domain_error(non_negative_distanc
     kitchen,
     designator_solution(some(location, [on(table), for(cup_1), clear_by(-1)]), _).
 
-% Fingers let go of a pinched plate opening no wider than they went down to its rim; a
-% cup held round its body they open 2 cm wider than it.
-test(release_opening_of_a_pinched_and_a_wrapped_thing, true(P-C == 0.09-0.1)) :-
-    kitchen,
-    designator_create(some(entity, [type(plate)]), Plate),
-    designator_bind(Plate, plate_1),
-    designator_create(some(entity, [type(cup)]), Cup),
-    designator_bind(Cup, cup_1),
-    heuristics:release_opening(Plate, P0), P is round(P0*1000)/1000,
-    heuristics:release_opening(Cup, C0), C is round(C0*1000)/1000.
-
 % Where no pose in front of a spot lets the base stand (rejected here, as an open
 % drawer in front of the counter blocks them), the plate goes down at a spot of the
 % same surface whose pose is free.
