@@ -66,6 +66,7 @@
             [ search_place/2,             % +Entity, -Place
               view_pose/3,                % +Place, -Pose, -Tilt
               view_pans/2,                % +Place, -Pans
+              view_pans/3,                % +Place, +Pose, -Pans
               camera_angles_towards/3     % +Point, -Pan, -Tilt
             ]).
 :- reexport(heuristics/table_setting,

@@ -2,6 +2,7 @@
           [ search_place/2,             % +Entity, -Place
             view_pose/3,                % +Place, -Pose, -Tilt
             view_pans/2,                % +Place, -Pans
+            view_pans/3,                % +Place, +Pose, -Pans
             camera_angles_towards/3     % +Point, -Pan, -Tilt
           ]).
 :- use_module(library(lists), [member/2, append/2, append/3, sum_list/2, max_list/2,
@@ -111,13 +112,18 @@ view_pose_at([TX, TY], A, Dist, Along, Back, [X, Y, Yaw]) :-
     Yaw is A + pi.
 
 %!  view_pans(+Place, -Pans) is det.
+%!  view_pans(+Place, +Pose, -Pans) is det.
 %
 %   The camera's pan angles (positive to the left of the base's heading) that together
-%   see all of Place from its view pose: straight ahead when the footprint fits in the
-%   camera's view, else evenly spread, so that the outer views reach its ends.
+%   see all of Place from its view pose (view_pose/3), or from Pose `[X, Y, Yaw]`:
+%   straight ahead when the footprint fits in the camera's view, else evenly spread, so
+%   that the outer views reach its ends.
 
 view_pans(Place, Pans) :-
-    view_pose(Place, [X, Y, Yaw], _),
+    view_pose(Place, Pose, _),
+    view_pans(Place, Pose, Pans).
+
+view_pans(Place, [X, Y, Yaw], Pans) :-
     furniture_size(Place, [D, W|_]),
     HD is D/2, HW is W/2, ND is -HD, NW is -HW,
     findall(B,
