@@ -15,9 +15,9 @@ from typing import Any, Protocol
 import numpy as np
 
 from .arm import IDLE, ArmKinematics, ArmMotion, drive_arm, grasp_orientation, hand_yaw
+from .contacts import contact_points
 from .goals import GoalError
 from .gripper import Hands
-from .contacts import contact_points
 from .robot_model import RobotModel
 from .values import CameraState, Pose2D
 
