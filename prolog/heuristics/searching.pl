@@ -12,9 +12,11 @@
 :- use_module('../semantic_map', [furniture/2, furniture_pose/2, furniture_size/2, door_of/2,
                                   storage_place/2, container_region/4, supporting_surface/3]).
 :- use_module('../articulations', [articulation_target/3, articulation_working_pose/3]).
-:- use_module('../beliefs', [robot_base_pose/1, object_location/2]).
+:- use_module('../beliefs', [robot_base_pose/1, object_location/2, hand_holding/2]).
 :- use_module('../ontology', [subclass_of/2]).
-:- use_module(core, [robot_parameter/2, hypot/3, working_side/4, world_point/3, base_free/2]).
+:- use_module(library(apply), [partition/4]).
+:- use_module(core, [robot_parameter/2, hypot/3, working_side/4, world_point/3, base_free/2,
+                      container_part/2, articulation_believed_at/2]).
 
 /** <module> Heuristics of searching: where to look, from where, and how to aim the camera
 
@@ -28,18 +30,27 @@
 %   to have moved (entity_last_seen/2), the places where things of the designator's
 %   type are usually kept, then the other places of the semantic map where things stand
 %   (surfaces, containers, drawers), leaving out those behind a door the robot cannot
-%   open.
+%   open.  While a hand holds something (a trip that carries two things, looking for
+%   the second), of the places where such things are kept, and of the other places,
+%   those believed open come before those believed closed: a look at an open shelf
+%   costs a glance, a closed cupboard an opening of its door with one hand full.
 
 search_place(Entity, Place) :-
     designator_description(Entity, some(entity, Props)),
     (   memberchk(type(Type), Props) -> true ; Type = thing ),
     findall(P, ( entity_last_seen(Props, O), object_location(O, L), place_furniture(L, P) ),
             Seen0),
-    findall(P, storage_place(Type, P), Kept),
+    findall(P, storage_place(Type, P), Kept0),
     findall(P, ( furniture(P, FType),
                  \+ subclass_of(FType, device),
                  once(( supporting_surface(P, _, _) ; container_region(P, _, _, _) )),
-                 \+ memberchk(P, Kept) ), Others),
+                 \+ memberchk(P, Kept0) ), Others0),
+    (   hand_holding(_, _)
+    ->  open_first(Kept0, Kept),
+        open_first(Others0, Others)
+    ;   Kept = Kept0,
+        Others = Others0
+    ),
     append([Seen0, Kept, Others], Places0),
     list_to_set(Places0, Places),
     member(Place, Places),
@@ -48,6 +59,17 @@ search_place(Entity, Place) :-
 
 place_furniture(in(P), P).
 place_furniture(on(P), P).
+
+%   open_first(+Places, -Ordered): the places not believed closed, then those believed
+%   closed, each in the order given.
+open_first(Places, Ordered) :-
+    partition(closed_place, Places, Closed, Open),
+    append(Open, Closed, Ordered).
+
+%   closed_place(+Place): Place is behind a door or is a drawer, believed closed.
+closed_place(Place) :-
+    container_part(Place, Part),
+    articulation_believed_at(Part, closed).
 
 % A place behind a door is searched only where the robot knows how to open the door
 % (it has no way to pull a door down on a bottom hinge, the dishwasher's).

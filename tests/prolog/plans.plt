@@ -73,6 +73,27 @@ test(no_search_behind_a_door_the_robot_cannot_open,
     heuristics:designator_id(some(entity, [type(cup)]), D),
     findall(P, heuristics:search_place(D, P), Places).      % not the dishwasher
 
+% Cups are kept in the cupboard and on the open shelf. With a plate in a hand and the
+% cupboard's door closed, the open shelf is looked at first (the closed drawers come
+% last of the other places); with the door open, or the hands empty, the cupboard
+% keeps its place first.
+test(open_places_are_searched_first_while_a_hand_holds_something,
+     true(Orders == [empty-[cupboard, open_shelf], closed-[open_shelf, cupboard],
+                     open-[cupboard, open_shelf]])) :-
+    kb_reset,
+    heuristics:designator_id(some(entity, [type(cup)]), D),
+    findall(P, heuristics:search_place(D, P), [E1, E2|_]),
+    belief_percepts([_{type: plate, pose: [2.5, 1.2, 0.76, 0.0], properties: _{colour: white},
+                       name: @(none)}], 1.0, [Plate]),
+    belief_objects:belief_holding(left, Plate),
+    findall(P, heuristics:search_place(D, P), [C1, C2|Rest]),
+    append(_, [drawer, drawer_2], Rest),
+    belief_percepts([_{type: door, pose: [4.0, 3.5, 0.6, 0.0], properties: _{angle: 1.2},
+                       name: cupboard_door}], 2.0, _),
+    findall(P, heuristics:search_place(D, P), [O1, O2|_]),
+    Orders = [empty-[E1, E2], closed-[C1, C2], open-[O1, O2]],
+    kb_reset.
+
 test(sweeping_the_camera_points_it_at_each_pan, true(Subs == [camera_pointed, camera_swept])) :-
     findall(S, subgoal_of(camera_swept, S), Subs).
 
