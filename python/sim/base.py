@@ -206,13 +206,14 @@ class BaseNavigate(BaseController):
                 if reach.radius > IDLE_REACH and not reach.pulling else None)
         if tall is not None and np.any(grid.exact(np.array(reach.hands)) <= 0.0):
             tall = None
-        # the whole reach kept, else half of what it reaches out beyond the idle arms
+        # the whole reach kept, else half of what it reaches out beyond the idle arms, else
+        # as much of it as the floor allows (a goal in a passage narrower than the reach)
         kept = ((reach.radius + REACH_MARGIN, (reach.radius + REACH_MARGIN + IDLE_REACH) / 2)
                 if tall is not None else ())
         path: list[tuple[float, float]] = [(x, y)]
         for target in [*self.waypoints, self.goal]:
             leg = next((leg for radius in kept if (leg := grid.plan(path[-1], target, tall, radius))), None) \
-                or grid.plan(path[-1], target)
+                or (grid.plan(path[-1], target, tall, kept[0], soft=True) if kept else grid.plan(path[-1], target))
             if leg is None:
                 raise GoalError("navigation_blocked", reason="no collision-free path", x=target[0], y=target[1])
             path += leg[1:]

@@ -11,7 +11,10 @@ boxes tall enough to meet the arm (`FloorGrid.plan` with a `Reach`), except near
 start and its goal, where it may stand as close to them as it stands there and move away
 (or towards the goal) at REACH_SLOPE metres of clearance per metre driven. Where no path
 keeps that reach, the drive (`BaseNavigate`) keeps half of what the arm reaches beyond the
-idle arms, and where none keeps that either, the footprint only, as with idle arms.
+idle arms, and where none keeps that either (a goal in a passage narrower than the reach,
+such as a seat between the table and the wall), the footprint only, with each cell short
+of the reach costing the more the shorter it falls (SHORTFALL_COST): the drive comes as
+close to the tall boxes as the floor makes it, no closer.
 """
 from __future__ import annotations
 
@@ -31,6 +34,7 @@ CLEARANCE = 0.42
 ARM_OVERHANG = 0.06  # the idle arms' fingers reach 0.37 m from the centre, ahead of the shoulders
 IDLE_REACH = 0.40  # m from the centre: arms reaching no further than this are planned for as idle
 REACH_SLOPE = 0.5  # m of reach clearance to gain per metre driven away from the start (or goal)
+SHORTFALL_COST = 20.0  # per m short of the reach: the step cost factor of a cell, as 1 + this * shortfall
 
 
 Frame = tuple[tuple[float, float, float], tuple[float, float, float, float]]
@@ -202,25 +206,31 @@ class FloorGrid:
         return np.stack(np.meshgrid(xs, ys, indexing="ij"), axis=-1)
 
     def plan(self, start: tuple[float, float], goal: tuple[float, float], tall: FloorGrid | None = None,
-             reach: float = 0.0) -> list[tuple[float, float]] | None:
+             reach: float = 0.0, soft: bool = False) -> list[tuple[float, float]] | None:
         """A shortcut A* path from start to goal (both included), or None if there is none.
 
         The start cell may lie inside the footprint margin (the robot stands close to
         furniture after a reach, or a door it opened swung towards it); the search leaves
         it through cells of growing clearance for free cells. With `tall` (the grid of
         the boxes an arm held out meets) the path also keeps `reach` from those boxes,
-        relaxed near the start and the goal (`_reach_kept`).
+        relaxed near the start and the goal (`_reach_need`); `soft`, it may pass cells
+        short of it, at a cost that grows with the shortfall (SHORTFALL_COST).
         """
         if not self.free(*goal):
             return None
-        kept = _reach_kept(tall, reach, start, goal) if tall is not None else None
         s, g = self.cell(*start), self.cell(*goal)
         ny = self.ny
         # cells as flat indices i * ny + j (their order is that of (i, j)), the clearances
         # and step costs as lists: the search reads them cell by cell
         clear_at, penalty_at = self._search_lists()
-        kept_at = (kept(self._centres_grid(), tall.clearance).ravel().tolist()
-                   if kept is not None and tall is not None else None)
+        kept_at = None
+        need = _reach_need(tall, reach, start, goal) if tall is not None else None
+        if tall is not None and need is not None:
+            short = np.maximum(need(self._centres_grid()) - tall.clearance, 0.0)
+            if soft:
+                penalty_at = (np.asarray(penalty_at) * (1.0 + SHORTFALL_COST * short.ravel())).tolist()
+            else:
+                kept_at = (short <= 1e-9).ravel().tolist()
         start_index, goal_index = s[0] * ny + s[1], g[0] * ny + g[1]
         frontier = [(0.0, 0.0, start_index)]
         came: dict[int, int | None] = {start_index: None}
@@ -263,26 +273,40 @@ class FloorGrid:
         k = 0
         while k < len(cells) - 1:
             far = len(cells) - 1
-            while far > k + 1 and not self._line_free(cells[k], cells[far], kept):
+            while far > k + 1 and not self._line_free(cells[k], cells[far], _segment_kept(tall, need, soft,
+                                                                                         cells[k], cells[far])):
                 far -= 1
             path.append(cells[far])
             k = far
         return path
 
 
-def _reach_kept(tall: FloorGrid, reach: float, start: tuple[float, float], goal: tuple[float, float]) -> Kept:
-    """Whether points (..., 2) keep the reach from the tall boxes: at least `reach`, or
-    as close as the start (the goal) stands to them plus REACH_SLOPE times the distance
-    from it, whichever is less."""
+def _reach_need(tall: FloorGrid, reach: float, start: tuple[float, float],
+                goal: tuple[float, float]) -> Callable[[np.ndarray], np.ndarray]:
+    """The reach points (..., 2) are to keep from the tall boxes: `reach`, or as close as
+    the start (the goal) stands to them plus REACH_SLOPE times the distance from it,
+    whichever is less."""
     at_start, at_goal = tall.clearance_at(*start), tall.clearance_at(*goal)
     start_xy, goal_xy = np.asarray(start, float), np.asarray(goal, float)
 
-    def kept(points: np.ndarray, clearance: np.ndarray | None = None) -> np.ndarray:
+    def need(points: np.ndarray) -> np.ndarray:
         near_start = at_start + REACH_SLOPE * np.linalg.norm(points - start_xy, axis=-1)
         near_goal = at_goal + REACH_SLOPE * np.linalg.norm(points - goal_xy, axis=-1)
-        need = np.minimum(reach, np.minimum(near_start, near_goal)) - 1e-9
-        return (tall.exact(points) if clearance is None else clearance) >= need
-    return kept
+        return np.minimum(reach, np.minimum(near_start, near_goal))
+    return need
+
+
+def _segment_kept(tall: FloorGrid | None, need: Callable[[np.ndarray], np.ndarray] | None, soft: bool,
+                  a: tuple[float, float], b: tuple[float, float]) -> Kept | None:
+    """What a shortcut from a to b keeps: the reach needed (`need`) from the tall boxes;
+    `soft`, no less of it than its ends keep."""
+    if tall is None or need is None:
+        return None
+    if not soft:
+        return lambda points: tall.exact(points) >= need(points) - 1e-9
+    ends = np.array([a, b], float)
+    bound = float(np.max(need(ends) - tall.exact(ends)))
+    return lambda points: need(points) - tall.exact(points) <= bound + 1e-9
 
 
 def angle_diff(a: float, b: float) -> float:

@@ -68,3 +68,23 @@ def test_the_robot_reaches_out_further_with_an_arm_held_out(kitchen):
     finally:
         robot.model.set_arm("right", model.IDLE)
     assert robot.reach().radius < IDLE_REACH
+
+
+def test_where_no_path_keeps_the_reach_the_soft_one_keeps_as_much_as_the_floor_allows():
+    # a seat in the 0.75 m passage between a low table and the south wall is the goal; a
+    # tall shelf stands east. No path keeps 0.6 m from the wall into the passage; the
+    # soft one gets there, and on its way keeps further from the shelf than the plain one.
+    room = (6.0, 4.0)
+    table = (np.array([3.0, 1.75]), np.diag([1.2, 1.0]))
+    shelf = (np.array([5.6, 1.2]), np.diag([0.4, 0.5]))
+    grid, tall = FloorGrid(room, [table, shelf]), FloorGrid(room, [shelf])
+    start, goal = (5.0, 3.3), (3.0, 0.42)
+    assert grid.plan(start, goal, tall, 0.6) is None
+    plain, soft = grid.plan(start, goal), grid.plan(start, goal, tall, 0.6, soft=True)
+    assert plain is not None and soft is not None and soft[0] == start and soft[-1] == goal
+
+    def closest_away_from_goal(path) -> float:
+        points = np.concatenate([np.linspace(a, b, 50) for a, b in zip(path, path[1:])])
+        away = np.linalg.norm(points - np.array(goal), axis=1) > 1.5
+        return float(np.min(tall.exact(points[away])))
+    assert closest_away_from_goal(soft) > closest_away_from_goal(plain) + 0.05
