@@ -20,15 +20,13 @@
 :- use_module(devices).
 :- use_module(executive).
 :- use_module(goal_inputs).
-:- use_module(heuristics/memory, [heuristics_memory_reset/0]).
 
 %!  kb_reset is det.
 %
-%   Forget the beliefs and the designators of an earlier run, and what the heuristics
-%   remember of it (the designators made for descriptions among it); the semantic map
-%   and the geometry oracle stay.
+%   Forget an earlier run as the executive does when a run starts (executive_reset/0):
+%   the beliefs, the designators, what the heuristics remember (the designators made for
+%   descriptions among it) and what plans told; the semantic map and the geometry
+%   oracle stay.
 
 kb_reset :-
-    beliefs_reset,
-    designators_reset,
-    heuristics_memory_reset.
+    executive_reset.

@@ -294,7 +294,7 @@ class GripperGoal:
                 if common:
                     return self._hold(common)
             touch = hands.touch(self.hand)
-            by = sorted({self.robot.body_name(b) for pairs in hands.touched(self.hand) for b, _ in pairs})
+            by = sorted(self.robot.body_name(b) for b in hands.touching_bodies(self.hand))
             raise GoalError("grip_failure", reason="the fingers are blocked", touch=list(touch), by=by)
         return False
 

@@ -223,9 +223,9 @@ class FloorGrid:
         # cells as flat indices i * ny + j (their order is that of (i, j)), the clearances
         # and step costs as lists: the search reads them cell by cell
         clear_at, penalty_at = self._search_lists()
-        kept_at = None
-        need = _reach_need(tall, reach, start, goal) if tall is not None else None
-        if tall is not None and need is not None:
+        kept_at, need = None, None
+        if tall is not None:
+            need = _reach_need(tall, reach, start, goal)
             short = np.maximum(need(self._centres_grid()) - tall.clearance, 0.0)
             if soft:
                 penalty_at = (np.asarray(penalty_at) * (1.0 + SHORTFALL_COST * short.ravel())).tolist()
